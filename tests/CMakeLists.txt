@@ -30,6 +30,8 @@ hlsm_module_tests(alfred hlsm_alfred)
 hlsm_module_tests(env hlsm_env)
 hlsm_module_tests(sim hlsm_sim)
 hlsm_module_tests(mapping hlsm_mapping)
+hlsm_module_tests(lowlevel hlsm_lowlevel)
+hlsm_module_tests(eval hlsm_eval nlohmann_json::nlohmann_json)
 hlsm_module_tests(app hlsm_alfred nlohmann_json::nlohmann_json)
 add_dependencies(hlsm_app_tests hlsm)
 

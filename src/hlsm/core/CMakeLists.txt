@@ -8,6 +8,7 @@ add_library(hlsm_core
   paths.cpp
   png_image.cpp
   progress.cpp
+  random.cpp
   rle_mask.cpp
 )
 target_include_directories(hlsm_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

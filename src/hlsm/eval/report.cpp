@@ -1,0 +1,1 @@
+#include "hlsm/eval/report.h"

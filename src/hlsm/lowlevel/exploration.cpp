@@ -1,0 +1,1 @@
+#include "hlsm/lowlevel/exploration.h"

@@ -1,0 +1,1 @@
+#include "hlsm/lowlevel/interaction_mask.h"

@@ -1,0 +1,1 @@
+#include "hlsm/lowlevel/value_iteration_planner.h"
