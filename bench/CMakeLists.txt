@@ -9,3 +9,8 @@ target_link_libraries(hlsm_bench_sim PRIVATE hlsm_sim benchmark::benchmark)
 
 add_executable(hlsm_bench_mapping mapping_bench.cpp)
 target_link_libraries(hlsm_bench_mapping PRIVATE hlsm_mapping benchmark::benchmark)
+add_executable(hlsm_bench_interaction_mask interaction_mask_bench.cpp)
+target_link_libraries(hlsm_bench_interaction_mask PRIVATE hlsm_lowlevel benchmark::benchmark)
+
+add_executable(hlsm_bench_lowlevel lowlevel_bench.cpp)
+target_link_libraries(hlsm_bench_lowlevel PRIVATE hlsm_lowlevel benchmark::benchmark)

@@ -3,5 +3,6 @@ add_executable(hlsm
   data_command.cpp
   sim_command.cpp
   map_command.cpp
+  eval_command.cpp
 )
-target_link_libraries(hlsm PRIVATE hlsm_alfred hlsm_env hlsm_sim hlsm_mapping CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(hlsm PRIVATE hlsm_alfred hlsm_env hlsm_sim hlsm_mapping hlsm_eval CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -16,4 +16,7 @@ void add_sim_commands(CLI::App& app);
 // `hlsm map replay`.
 void add_map_commands(CLI::App& app);
 
+// `hlsm eval`.
+void add_eval_commands(CLI::App& app);
+
 }  // namespace hlsm

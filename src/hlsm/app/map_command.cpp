@@ -16,10 +16,12 @@
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/app/commands.h"
 #include "hlsm/core/error.h"
+#include "hlsm/core/frames.h"
 #include "hlsm/core/paths.h"
 #include "hlsm/core/png_image.h"
 #include "hlsm/core/progress.h"
 #include "hlsm/mapping/map_images.h"
+#include "hlsm/mapping/object_voxels.h"
 #include "hlsm/mapping/pose_tracker.h"
 #include "hlsm/mapping/voxel_map.h"
 #include "hlsm/sim/episode_setup.h"
@@ -41,32 +43,6 @@ struct MapOptions {
   std::string pictures;
 };
 
-// The map frame of an episode: origin on the floor under the start, x along the start's
-// heading, y to its left, z up.
-struct MapFrame {
-  double x0 = 0.0;
-  double z0 = 0.0;
-  double floor = 0.0;
-  Vec3 forward;  // THOR (x, y, z) of map +x
-  Vec3 left;     // THOR of map +y
-
-  explicit MapFrame(const AgentState& start) {
-    const double r = start.rotation * M_PI / 180.0;
-    x0 = start.x;
-    z0 = start.z;
-    floor = start.y + kCameraHeight - 1.576;
-    forward = Vec3(std::sin(r), 0.0, std::cos(r));
-    left = Vec3(-std::cos(r), 0.0, std::sin(r));
-  }
-  Vec3 to_thor(const Vec3& m) const {
-    return Vec3(x0, floor, z0) + m.x() * forward + m.y() * left + Vec3(0.0, m.z(), 0.0);
-  }
-  Vec3 to_map(const Vec3& t) const {
-    const Vec3 d = t - Vec3(x0, floor, z0);
-    return {d.dot(forward), d.dot(left), d.y()};
-  }
-};
-
 struct MapReplayStats {
   long long interactions = 0;
   long long recalled = 0;
@@ -76,62 +52,11 @@ struct MapReplayStats {
   double update_seconds = 0.0;
 };
 
-// Whether the map holds `cls` (> 0.5) in a voxel within 0.5 m of the object's box.
-bool map_holds(const VoxelMap& map, const MapFrame& frame, const OrientedBox& box, int cls) {
-  const Vec3 c = frame.to_map(box.center);
-  const double reach = box.half_extents.norm() + 0.5;
-  int x0 = 0;
-  int y0 = 0;
-  int z0 = 0;
-  VoxelMap::voxel_of(c, &x0, &y0, &z0);
-  const int n = static_cast<int>(std::ceil(reach / kVoxelSize)) + 1;
-  for (int x = std::max(0, x0 - n); x <= std::min(kMapX - 1, x0 + n); ++x) {
-    for (int y = std::max(0, y0 - n); y <= std::min(kMapY - 1, y0 + n); ++y) {
-      for (int z = 0; z < kMapZ; ++z) {
-        if (map.value(x, y, z, cls) > 0.5f &&
-            box.distance(frame.to_thor(VoxelMap::voxel_center(x, y, z))) <= 0.5) {
-          return true;
-        }
-      }
-    }
-  }
-  return false;
-}
-
-// A frame strip row: RGB | segmentation | depth | the map so far, 300 px high.
-constexpr int kStripWidth = 4 * 300;
-
-void append_strip_row(const World& world, const RenderedFrame& f, const VoxelMap& map,
-                      std::vector<std::uint8_t>* strip) {
-  std::vector<std::uint8_t> row(static_cast<std::size_t>(kStripWidth) * 300 * 3, 0);
-  const auto seg = segmentation_image(world, f);
-  const auto depth = depth_image(f);
-  const auto top = top_down_image(map, 4);  // 244 x 244
-  for (int y = 0; y < 300; ++y) {
-    for (int x = 0; x < 300; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * 300 + x;
-      std::uint8_t* out = &row[(static_cast<std::size_t>(y) * kStripWidth + x) * 3];
-      for (int c = 0; c < 3; ++c) {
-        out[c] = f.rgb.data[i * 3 + c];
-        out[900 + c] = seg[i * 3 + c];
-        out[1800 + c] = depth[i];
-      }
-      const int ty = y - 28;
-      const int tx = x - 28;
-      if (ty >= 0 && ty < 244 && tx >= 0 && tx < 244) {
-        for (int c = 0; c < 3; ++c) {
-          out[2700 + c] = top[(static_cast<std::size_t>(ty) * 244 + tx) * 3 + c];
-        }
-      }
-    }
-  }
-  strip->insert(strip->end(), row.begin(), row.end());
-}
-
 void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer,
                 MapReplayStats* stats, VoxelMap* out_map, std::vector<std::uint8_t>* strip) {
   World world = make_episode_world(asset, t);
-  const MapFrame frame(world.agent());
+  const AgentState& start = world.agent();
+  const MapFrame frame(start.x, start.y, start.z, start.rotation);
   PoseTracker tracker(world.agent().horizon);
   VoxelMap& map = *out_map;
   // HLSM's data collection: a 360 degree turn, then the expert's actions.
@@ -151,7 +76,8 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
     // Every 5th frame into the strip, at most 16 rows.
     if (strip != nullptr && frames % 5 == 0 &&
         strip->size() < std::size_t{16} * kStripWidth * 300 * 3) {
-      append_strip_row(world, f, map, strip);
+      const auto row = frame_strip_row(f.rgb, percept, map);
+      strip->insert(strip->end(), row.begin(), row.end());
     }
     ++frames;
     ++stats->steps;
@@ -175,7 +101,9 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
       const std::string type = target >= 0 ? world.objects()[target].type : "";
       auto& by_type = stats->by_target[std::string(action_name(action.type)) + " " + type];
       ++by_type[0];
-      if (target >= 0 && map_holds(map, frame, world.objects()[target].box, class_index(type))) {
+      if (target >= 0 &&
+          !class_voxels_near_box(map, frame, world.objects()[target].box, class_index(type))
+               .empty()) {
         ++stats->recalled;
         ++by_type[1];
       }

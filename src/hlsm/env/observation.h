@@ -20,8 +20,9 @@ struct Observation {
   bool last_action_success = true;
   std::string error;  // the reason a failed action failed
   // Privileged inputs of HLSM's own ablations, filled only when the switch asks for them.
-  std::optional<std::vector<float>> depth;            // metres, 300x300
-  std::optional<std::vector<std::int32_t>> instance;  // instance ids, 300x300
+  std::optional<std::vector<float>> depth;                // metres, 300x300
+  std::optional<std::vector<std::int32_t>> instance;      // instance ids, 300x300
+  std::optional<std::vector<std::int16_t>> segmentation;  // class index per pixel, 300x300
 };
 
 }  // namespace hlsm

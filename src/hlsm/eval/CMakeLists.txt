@@ -1,5 +1,8 @@
 add_library(hlsm_eval
+  episode_pictures.cpp
   episode_result.cpp
+  episode_runner.cpp
   report.cpp
 )
-target_link_libraries(hlsm_eval PUBLIC hlsm_alfred PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hlsm_eval PUBLIC hlsm_alfred hlsm_agent hlsm_sim
+  PRIVATE nlohmann_json::nlohmann_json)

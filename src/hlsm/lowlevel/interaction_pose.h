@@ -49,7 +49,9 @@ class InteractionPoseModel {
 // the argument mask lies within interaction reach (horizontal distance at most 1.25 m from
 // the voxel centre, at least one cell away) and inside the field of view once the agent
 // faces it and tilts toward it; among those, nearer the mask's voxels is likelier, then
-// nearer the agent.
+// nearer the agent. Candidates are (cell, heading) pairs: a heading qualifies when mask
+// voxels within reach lie within +-30 degrees of it, and the pitch aims at their centroid.
+// Mask voxels are those of at least half the mask's peak value. `type` is not used.
 class InteractionPoseSampler : public InteractionPoseModel {
  public:
   std::optional<InteractionPose> sample(const InteractionPoseQuery& query, Rng& rng) const override;

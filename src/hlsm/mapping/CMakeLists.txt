@@ -1,7 +1,9 @@
 add_library(hlsm_mapping
   depth_confidence.cpp
   map_images.cpp
+  object_voxels.cpp
   pose_tracker.cpp
+  subgoal.cpp
   subgoal_history.cpp
   voxel_map.cpp
 )

@@ -33,6 +33,77 @@ void put_block(std::vector<std::uint8_t>* img, int width, int x, int y, int scal
 
 }  // namespace
 
+void mark_column(std::vector<std::uint8_t>* image, int scale, int x, int y,
+                 const std::array<std::uint8_t, 3>& colour) {
+  if (x >= 0 && x < kMapX && y >= 0 && y < kMapY) {
+    put_block(image, kMapY * scale, x, y, scale, colour);
+  }
+}
+
+std::vector<std::uint8_t> grid_heat_image(const std::vector<float>& grid, int scale) {
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(kMapX) * kMapY * scale * scale * 3, 0);
+  if (grid.size() != static_cast<std::size_t>(kMapX) * kMapY) {
+    return img;
+  }
+  const auto [lo, hi] = std::minmax_element(grid.begin(), grid.end());
+  const float range = std::max(*hi - *lo, 1e-6f);
+  for (int x = 0; x < kMapX; ++x) {
+    for (int y = 0; y < kMapY; ++y) {
+      const float t = (grid[static_cast<std::size_t>(x) * kMapY + y] - *lo) / range;
+      const std::array<std::uint8_t, 3> c = {static_cast<std::uint8_t>(255.0f * t),
+                                             static_cast<std::uint8_t>(40.0f + 200.0f * t),
+                                             static_cast<std::uint8_t>(120.0f * (1.0f - t))};
+      put_block(&img, kMapY * scale, x, y, scale, c);
+    }
+  }
+  return img;
+}
+
+std::vector<std::uint8_t> frame_strip_row(const Image& rgb, const Percept& percept,
+                                          const VoxelMap& map) {
+  constexpr int kSize = 300;
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(kStripWidth) * kSize * 3, 0);
+  const auto top = top_down_image(map, 4);  // 244 x 244
+  const int pixels = percept.width * percept.height;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const int i = y * kSize + x;
+      std::uint8_t* out = &row[(static_cast<std::size_t>(y) * kStripWidth + x) * 3];
+      if (rgb.width == kSize && rgb.height == kSize && rgb.channels == 3) {
+        for (int c = 0; c < 3; ++c) {
+          out[c] = rgb.data[static_cast<std::size_t>(i) * 3 + c];
+        }
+      }
+      if (percept.width == kSize && percept.height == kSize && i < pixels) {
+        int best = -1;
+        float p = 0.0f;
+        for (int k = percept.offsets[i]; k < percept.offsets[i + 1]; ++k) {
+          if (percept.probabilities[k] > p) {
+            p = percept.probabilities[k];
+            best = percept.classes[k];
+          }
+        }
+        const auto colour = class_color(best >= 0 ? best : kUnknownClass);
+        const float d = percept.depth[i];
+        const auto grey = static_cast<std::uint8_t>(
+            d <= 0.0f ? 0.0f : 255.0f * (1.0f - std::min(d, 5.0f) / 5.0f));
+        for (int c = 0; c < 3; ++c) {
+          out[900 + c] = colour[c];
+          out[1800 + c] = grey;
+        }
+      }
+      const int ty = y - 28;
+      const int tx = x - 28;
+      if (ty >= 0 && ty < 244 && tx >= 0 && tx < 244) {
+        for (int c = 0; c < 3; ++c) {
+          out[2700 + c] = top[(static_cast<std::size_t>(ty) * 244 + tx) * 3 + c];
+        }
+      }
+    }
+  }
+  return row;
+}
+
 void write_top_down_png(const VoxelMap& map, const std::filesystem::path& path, int scale) {
   write_png(path, kMapY * scale, kMapX * scale, 3, top_down_image(map, scale));
 }

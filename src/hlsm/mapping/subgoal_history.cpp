@@ -6,17 +6,6 @@
 
 namespace hlsm {
 
-namespace {
-
-constexpr std::array<std::string_view, kNumSubgoalTypes> kNames = {
-    "Open", "Close", "Pickup", "Put", "ToggleOn", "ToggleOff", "Slice", "Stop", "Explore"};
-
-}  // namespace
-
-std::string_view subgoal_type_name(SubgoalType type) {
-  return kNames[static_cast<int>(type)];
-}
-
 SubgoalHistory::SubgoalHistory()
     : cumulative_(static_cast<std::size_t>(kNumSubgoalTypes) * kNumVoxels, 0.0f),
       tensor_(static_cast<std::size_t>(kNumSubgoalTypes) * kMapX * kMapY, 0.0f) {}

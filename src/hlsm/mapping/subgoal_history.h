@@ -8,24 +8,10 @@
 #include <string_view>
 #include <vector>
 
+#include "hlsm/mapping/subgoal.h"
 #include "hlsm/mapping/voxel_map.h"
 
 namespace hlsm {
-
-// HLSM's 9 subgoal types.
-enum class SubgoalType {
-  kOpen,
-  kClose,
-  kPickup,
-  kPut,
-  kToggleOn,
-  kToggleOff,
-  kSlice,
-  kStop,
-  kExplore,
-};
-inline constexpr int kNumSubgoalTypes = 9;
-std::string_view subgoal_type_name(SubgoalType type);
 
 class SubgoalHistory {
  public:

@@ -1,5 +1,6 @@
 add_library(hlsm_sim
   episode_setup.cpp
+  expert_plan.cpp
   expert_replay.cpp
   frame_images.cpp
   receptacle_rules.cpp
@@ -7,6 +8,7 @@ add_library(hlsm_sim
   scene_asset.cpp
   scene_builder.cpp
   scene_library.cpp
+  sim_env.cpp
   world.cpp
 )
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

@@ -140,59 +140,112 @@ Shape shape_of(std::string_view type) {
   return Shape::kBox;
 }
 
-// The slab of a counter or table, with holes where basins sit in it (a counter's top has
-// the sink cut out): the slab's footprint is split on the holes' edges and the pieces
-// under a hole are left out.
-void add_slab(std::vector<Vertex>* out, const OrientedBox& slab,
-              const std::vector<OrientedBox>& holes, std::int32_t instance, std::int32_t cls) {
-  std::vector<std::array<double, 4>> cut;  // hole rectangles in the slab's frame: x0 x1 z0 z1
-  for (const OrientedBox& h : holes) {
-    double lo[2] = {1e30, 1e30};
-    double hi[2] = {-1e30, -1e30};
-    for (const Vec3& c : h.corners()) {
-      const Vec3 l = slab.to_local(c);
-      lo[0] = std::min(lo[0], l.x());
-      hi[0] = std::max(hi[0], l.x());
-      lo[1] = std::min(lo[1], l.z());
-      hi[1] = std::max(hi[1], l.z());
-    }
-    if (hi[0] > -slab.half_extents.x() && lo[0] < slab.half_extents.x() &&
-        hi[1] > -slab.half_extents.z() && lo[1] < slab.half_extents.z()) {
-      cut.push_back({lo[0], hi[0], lo[1], hi[1]});
+// A rectangle of a slab's footprint in the slab's own frame: x0 x1 z0 z1.
+using Rect = std::array<double, 4>;
+
+// The bounding rectangle, in the slab's frame, of the given world points; kept if it
+// overlaps the slab.
+void add_cut(const OrientedBox& slab, const std::vector<Vec3>& corners, std::vector<Rect>* cut) {
+  double lo[2] = {1e30, 1e30};
+  double hi[2] = {-1e30, -1e30};
+  for (const Vec3& c : corners) {
+    const Vec3 l = slab.to_local(c);
+    lo[0] = std::min(lo[0], l.x());
+    hi[0] = std::max(hi[0], l.x());
+    lo[1] = std::min(lo[1], l.z());
+    hi[1] = std::max(hi[1], l.z());
+  }
+  if (hi[0] > -slab.half_extents.x() && lo[0] < slab.half_extents.x() &&
+      hi[1] > -slab.half_extents.z() && lo[1] < slab.half_extents.z()) {
+    cut->push_back({lo[0], hi[0], lo[1], hi[1]});
+  }
+}
+
+// The navigable floor cells under a slab, as holes: where the agent can stand there is no
+// counter top. (An L-shaped counter's metadata box spans the floor inside the L; without
+// the cut it would be drawn as a table over the kitchen.)
+void add_floor_cuts(const OrientedBox& slab, const std::vector<std::array<int, 2>>& navigable,
+                    std::vector<Rect>* cut) {
+  double min_x = 1e30;
+  double max_x = -1e30;
+  double min_z = 1e30;
+  double max_z = -1e30;
+  for (const Vec3& c : slab.corners()) {
+    min_x = std::min(min_x, c.x());
+    max_x = std::max(max_x, c.x());
+    min_z = std::min(min_z, c.z());
+    max_z = std::max(max_z, c.z());
+  }
+  constexpr double kHalf = 0.125;
+  const double y = slab.center.y();
+  for (int i = static_cast<int>(std::floor((min_x - kHalf) / 0.25));
+       i <= static_cast<int>(std::ceil((max_x + kHalf) / 0.25)); ++i) {
+    for (int k = static_cast<int>(std::floor((min_z - kHalf) / 0.25));
+         k <= static_cast<int>(std::ceil((max_z + kHalf) / 0.25)); ++k) {
+      if (!std::binary_search(navigable.begin(), navigable.end(), std::array<int, 2>{i, k})) {
+        continue;
+      }
+      const double x = i * 0.25;
+      const double z = k * 0.25;
+      add_cut(slab,
+              {Vec3(x - kHalf, y, z - kHalf), Vec3(x + kHalf, y, z - kHalf),
+               Vec3(x - kHalf, y, z + kHalf), Vec3(x + kHalf, y, z + kHalf)},
+              cut);
     }
   }
+}
+
+// Sorted, without near-duplicates.
+void unique_edges(std::vector<double>* v) {
+  std::sort(v->begin(), v->end());
+  v->erase(std::unique(v->begin(), v->end(), [](double a, double b) { return b - a < 1e-6; }),
+           v->end());
+}
+
+// The slab of a counter or table with holes cut out (sinks, the floor the agent walks
+// on): the footprint is split on the holes' edges, pieces under a hole are left out, and
+// the rest is merged into runs along x.
+void add_slab(std::vector<Vertex>* out, const OrientedBox& slab, const std::vector<Rect>& cut,
+              std::int32_t instance, std::int32_t cls) {
   if (cut.empty()) {
     add_box(out, slab, instance, cls, Vec3::Zero());
     return;
   }
   std::vector<double> xs = {-slab.half_extents.x(), slab.half_extents.x()};
   std::vector<double> zs = {-slab.half_extents.z(), slab.half_extents.z()};
-  for (const auto& c : cut) {
+  for (const Rect& c : cut) {
     xs.push_back(std::clamp(c[0], xs[0], xs[1]));
     xs.push_back(std::clamp(c[1], xs[0], xs[1]));
     zs.push_back(std::clamp(c[2], zs[0], zs[1]));
     zs.push_back(std::clamp(c[3], zs[0], zs[1]));
   }
-  std::sort(xs.begin(), xs.end());
-  std::sort(zs.begin(), zs.end());
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    for (std::size_t k = 0; k + 1 < zs.size(); ++k) {
+  unique_edges(&xs);
+  unique_edges(&zs);
+  auto emit = [&](double x0, double x1, double z0, double z1) {
+    OrientedBox piece = slab;
+    piece.center = slab.to_world(Vec3((x0 + x1) / 2, 0.0, (z0 + z1) / 2));
+    piece.half_extents.x() = (x1 - x0) / 2;
+    piece.half_extents.z() = (z1 - z0) / 2;
+    add_box(out, piece, instance, cls, Vec3::Zero());
+  };
+  for (std::size_t k = 0; k + 1 < zs.size(); ++k) {
+    const double cz = (zs[k] + zs[k + 1]) / 2;
+    std::size_t run = xs.size();  // start of the current run of solid pieces
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
       const double cx = (xs[i] + xs[i + 1]) / 2;
-      const double cz = (zs[k] + zs[k + 1]) / 2;
-      if (xs[i + 1] - xs[i] < 1e-4 || zs[k + 1] - zs[k] < 1e-4) {
-        continue;
-      }
-      const bool in_hole = std::any_of(cut.begin(), cut.end(), [&](const auto& c) {
+      const bool in_hole = std::any_of(cut.begin(), cut.end(), [&](const Rect& c) {
         return cx > c[0] && cx < c[1] && cz > c[2] && cz < c[3];
       });
-      if (in_hole) {
-        continue;
+      if (!in_hole && run == xs.size()) {
+        run = i;
       }
-      OrientedBox piece = slab;
-      piece.center = slab.to_world(Vec3(cx, 0.0, cz));
-      piece.half_extents.x() = (xs[i + 1] - xs[i]) / 2;
-      piece.half_extents.z() = (zs[k + 1] - zs[k]) / 2;
-      add_box(out, piece, instance, cls, Vec3::Zero());
+      if (in_hole && run != xs.size()) {
+        emit(xs[run], xs[i], zs[k], zs[k + 1]);
+        run = xs.size();
+      }
+    }
+    if (run != xs.size()) {
+      emit(xs[run], xs.back(), zs[k], zs[k + 1]);
     }
   }
 }
@@ -217,7 +270,8 @@ OrientedBox open_door(const SimObject& o) {
 }
 
 void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t instance,
-                      const std::vector<OrientedBox>& basins) {
+                      const std::vector<OrientedBox>& basins,
+                      const std::vector<std::array<int, 2>>& navigable) {
   const std::int32_t cls = class_index(o.type);
   switch (shape_of(o.type)) {
     case Shape::kSlab: {
@@ -225,8 +279,17 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
       const double thickness = std::min(0.02, slab.half_extents.y());
       slab.center += slab.axes.col(1) * (slab.half_extents.y() - thickness);
       slab.half_extents.y() = thickness;
-      add_slab(out, slab, o.type == "CounterTop" ? basins : std::vector<OrientedBox>{}, instance,
-               cls);
+      std::vector<Rect> cut;
+      if (o.type == "CounterTop") {
+        for (const OrientedBox& b : basins) {
+          const auto corners = b.corners();
+          add_cut(slab, std::vector<Vec3>(corners.begin(), corners.end()), &cut);
+        }
+      }
+      if (o.is_static) {
+        add_floor_cuts(slab, navigable, &cut);
+      }
+      add_slab(out, slab, cut, instance, cls);
       return;
     }
     case Shape::kBasin:
@@ -316,6 +379,8 @@ class GlRenderer : public Renderer {
 
   void set_scene(const SceneAsset& asset) override {
     room_.clear();
+    navigable_ = asset.navigable;
+    std::sort(navigable_.begin(), navigable_.end());
     const double floor = asset.floor_y;
     const double ceiling = asset.ceiling_y;
     const std::int32_t wall_class = class_index("Wall");
@@ -386,7 +451,7 @@ class GlRenderer : public Renderer {
       if (hidden[i] || o.is_sliced || o.type == "Floor") {
         continue;
       }
-      add_object_shape(&vertices, o, i + 1, basins);
+      add_object_shape(&vertices, o, i + 1, basins, navigable_);
     }
     vertices.insert(vertices.end(), room_.begin(), room_.end());
 
@@ -544,6 +609,7 @@ class GlRenderer : public Renderer {
   GLuint vbo_ = 0;
   GLuint framebuffer_ = 0;
   std::vector<Vertex> room_;
+  std::vector<std::array<int, 2>> navigable_;  // sorted, for the slabs' floor cuts
 };
 
 }  // namespace

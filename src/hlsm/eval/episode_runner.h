@@ -1,0 +1,41 @@
+#pragma once
+// One evaluation episode, as ALFRED's eval_task.py runs it (alfred_reference.md §3): the
+// agent acts until it predicts Stop, the step counter reaches the horizon (1000), or the
+// 10th action fails; the goal is checked once, afterwards. With oracle subgoals, the high
+// level is built from the expert plan of the episode's trajectory.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hlsm/agent/hierarchical_agent.h"
+#include "hlsm/alfred/trajectory.h"
+#include "hlsm/eval/episode_result.h"
+#include "hlsm/sim/scene_asset.h"
+#include "hlsm/sim/sim_env.h"
+
+namespace hlsm {
+
+struct EpisodeLimits {
+  int horizon = 1000;
+  int max_failures = 10;
+  bool trace = false;  // print every action and what the agent is doing, to stderr
+};
+
+// What a sampled episode keeps for its pictures.
+struct EpisodeTrace {
+  int strip_every = 5;              // a frame strip row every this many steps
+  int strip_rows = 20;              // at most
+  std::vector<std::uint8_t> strip;  // rows of frame_strip_row
+};
+
+// The failure category of an episode from how it ended and what the agent last failed at.
+FailureCategory categorize(bool success, EpisodeEnd end, bool exploring, SkillFailure last,
+                           int blocked_moves, int failed_interactions);
+
+// Runs the episode `repeat_idx` of `trajectory` with oracle subgoals; `trace` may be null.
+EpisodeResult run_oracle_episode(SimEnv& env, HierarchicalAgent& agent, const SceneAsset& asset,
+                                 const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
+                                 const EpisodeLimits& limits, EpisodeTrace* trace);
+
+}  // namespace hlsm

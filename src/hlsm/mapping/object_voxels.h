@@ -1,0 +1,22 @@
+#pragma once
+// The voxels of the map that hold an object: those of its class (value > 0.5) within
+// 0.5 m of its true box. The oracle high level's argument mask is made of them, and the
+// map replay's target_recall asks whether there is any.
+
+#include <vector>
+
+#include "hlsm/core/frames.h"
+#include "hlsm/core/geometry.h"
+#include "hlsm/mapping/voxel_map.h"
+
+namespace hlsm {
+
+inline constexpr double kObjectVoxelReach = 0.5;
+inline constexpr float kObjectVoxelThreshold = 0.5f;
+
+// Voxel indices (VoxelMap::index); `box` is in AI2-THOR's frame, related to the map by
+// `frame`.
+std::vector<int> class_voxels_near_box(const VoxelMap& map, const MapFrame& frame,
+                                       const OrientedBox& box, int cls);
+
+}  // namespace hlsm

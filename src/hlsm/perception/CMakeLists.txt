@@ -1,0 +1,4 @@
+add_library(hlsm_perception
+  oracle_perception.cpp
+)
+target_link_libraries(hlsm_perception PUBLIC hlsm_mapping)

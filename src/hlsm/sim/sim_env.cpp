@@ -1,0 +1,88 @@
+#include "hlsm/sim/sim_env.h"
+
+#include "hlsm/core/error.h"
+#include "hlsm/sim/episode_setup.h"
+#include "hlsm/sim/frame_images.h"
+
+namespace hlsm {
+
+SimEnv::SimEnv(const SceneLibrary& library, Renderer* renderer, SimEnvOptions options)
+    : library_(library), renderer_(renderer), options_(options) {
+  if (renderer_ == nullptr) {
+    throw Error("SimEnv needs a renderer");
+  }
+}
+
+void SimEnv::add_trajectory(const Trajectory& trajectory) {
+  for (std::size_t r = 0; r < std::max<std::size_t>(1, trajectory.annotations.size()); ++r) {
+    episodes_[trajectory.split_key + "/" + std::to_string(r)] = &trajectory;
+  }
+}
+
+Observation SimEnv::reset(const std::string& episode_key) {
+  const auto it = episodes_.find(episode_key);
+  if (it == episodes_.end()) {
+    throw Error("unknown episode '" + episode_key + "' (expected <split key>/<repeat_idx>)");
+  }
+  return start(*it->second);
+}
+
+Observation SimEnv::start(const Trajectory& trajectory) {
+  const SceneAsset& asset = library_.scene(trajectory.scene.floor_plan);
+  if (scene_ != asset.floor_plan) {
+    renderer_->set_scene(asset);
+    scene_ = asset.floor_plan;
+  }
+  trajectory_ = &trajectory;
+  world_ = make_episode_world(asset, trajectory);
+  last_result_ = StepResult::ok();
+  return observe();
+}
+
+Observation SimEnv::step(const Action& action) {
+  if (trajectory_ == nullptr) {
+    throw Error("SimEnv::step before reset");
+  }
+  Action resolved = action;
+  if (is_interaction(action.type) && action.object_id.empty()) {
+    if (!action.mask) {
+      last_result_ = StepResult::fail(FailureReason::kNoTarget, "interaction without a target");
+      return observe();
+    }
+    // The mask refers to the frame the agent saw when it chose the action.
+    const int chosen = select_object_by_mask(world_, frame_, *action.mask);
+    if (chosen < 0) {
+      last_result_ = StepResult::fail(FailureReason::kBadMask, "Bad interact mask");
+      return observe();
+    }
+    resolved.object_id = world_.objects()[chosen].id;
+  }
+  last_result_ = world_.step(resolved);
+  return observe();
+}
+
+GoalProgress SimEnv::goal_progress() const {
+  if (trajectory_ == nullptr || !trajectory_->has_plan()) {
+    throw Error("goal check without an episode that has a plan");
+  }
+  return goal_conditions_met(*trajectory_->task_type, GoalTargets::from(*trajectory_->pddl_params),
+                             world_.snapshot());
+}
+
+Observation SimEnv::observe() {
+  frame_ = renderer_->render(world_);
+  Observation o;
+  o.rgb = frame_.rgb;
+  o.last_action_success = last_result_.success;
+  o.error = last_result_.message;
+  if (options_.ground_truth_depth) {
+    o.depth = frame_.depth;
+  }
+  if (options_.ground_truth_segmentation) {
+    const std::vector<int> classes = frame_classes(world_, frame_);
+    o.segmentation.emplace(classes.begin(), classes.end());
+  }
+  return o;
+}
+
+}  // namespace hlsm
