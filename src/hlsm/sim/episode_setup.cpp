@@ -124,6 +124,36 @@ void calibrate_surfaces(World* world, const std::vector<int>& movables) {
   }
 }
 
+// Beds, sofas and armchairs: their metadata box reaches up to the headboard or backrest,
+// so what lies on them is inside it and the box would hide it. Their top is lowered to the
+// lowest bottom of the objects that start on them, where the mattress or seat is.
+bool is_seat_type(std::string_view type) {
+  return type == "Bed" || type == "Sofa" || type == "ArmChair";
+}
+
+void calibrate_seats(World* world, const std::vector<int>& movables) {
+  for (int s = 0; s < static_cast<int>(world->objects().size()); ++s) {
+    const SimObject& seat = world->objects()[s];
+    if (!seat.is_static || !is_seat_type(seat.type) || std::fabs(seat.box.axes(1, 1)) < 0.99) {
+      continue;
+    }
+    const double box_top = seat.box.max_y();
+    double top = box_top;
+    for (int m : movables) {
+      const SimObject& o = world->objects()[m];
+      if (o.parent == s) {
+        top = std::min(top, std::max(o.box.min_y(), seat.box.min_y() + 0.1));
+      }
+    }
+    if (top < box_top - 0.02) {
+      SimObject& r = world->mutable_object(s);
+      const double lower = box_top - top;
+      r.box.center.y() -= lower / 2.0;
+      r.box.half_extents.y() -= lower / 2.0;
+    }
+  }
+}
+
 }  // namespace
 
 World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
@@ -189,6 +219,7 @@ World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
     world.set_parent(m, initial_parent(world, m));
   }
   calibrate_surfaces(&world, movables);
+  calibrate_seats(&world, movables);
   for (const HighPddl& h : t.high_pddl) {
     const PlannerAction& p = h.planner_action;
     if (p.action != "PickupObject" || !p.coordinate_receptacle_object || p.object_id.empty()) {
