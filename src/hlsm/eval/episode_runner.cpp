@@ -33,13 +33,13 @@ std::vector<OracleStep> oracle_steps(const SceneAsset& asset, const Trajectory& 
 
 }  // namespace
 
-FailureCategory categorize(bool success, EpisodeEnd end, bool exploring, SkillFailure last,
-                           int blocked_moves, int failed_interactions) {
+FailureCategory categorize(bool success, EpisodeEnd end, bool gave_up, bool exploring,
+                           SkillFailure last, int blocked_moves, int failed_interactions) {
   if (success) {
     return FailureCategory::kNone;
   }
-  if (end == EpisodeEnd::kStop && last == SkillFailure::kNone) {
-    return FailureCategory::kWrongObject;
+  if (end == EpisodeEnd::kStop && !gave_up) {
+    return FailureCategory::kWrongObject;  // every subgoal passed
   }
   if (exploring) {
     return FailureCategory::kTargetNeverFound;
@@ -138,8 +138,8 @@ EpisodeResult run_oracle_episode(SimEnv& env, HierarchicalAgent& agent, const Sc
   result.failed_actions = failures;
   result.subgoals_done = agent.subgoals_done();
   result.subgoals_failed = agent.subgoals_failed();
-  result.category = categorize(result.record.success, end, agent.exploring(), agent.last_failure(),
-                               blocked_moves, failed_interactions);
+  result.category = categorize(result.record.success, end, agent.gave_up(), agent.exploring(),
+                               agent.last_failure(), blocked_moves, failed_interactions);
   if (result.category != FailureCategory::kNone) {
     result.failure_detail = "while " + agent.activity();
     if (!agent.last_failure_detail().empty()) {

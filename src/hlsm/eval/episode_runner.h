@@ -29,9 +29,10 @@ struct EpisodeTrace {
   std::vector<std::uint8_t> strip;  // rows of frame_strip_row
 };
 
-// The failure category of an episode from how it ended and what the agent last failed at.
-FailureCategory categorize(bool success, EpisodeEnd end, bool exploring, SkillFailure last,
-                           int blocked_moves, int failed_interactions);
+// The failure category of an episode from how it ended (`gave_up`: the agent stopped
+// because no subgoal could even start) and what the agent last failed at.
+FailureCategory categorize(bool success, EpisodeEnd end, bool gave_up, bool exploring,
+                           SkillFailure last, int blocked_moves, int failed_interactions);
 
 // Runs the episode `repeat_idx` of `trajectory` with oracle subgoals; `trace` may be null.
 EpisodeResult run_oracle_episode(SimEnv& env, HierarchicalAgent& agent, const SceneAsset& asset,

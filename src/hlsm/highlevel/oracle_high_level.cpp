@@ -25,13 +25,21 @@ std::vector<float> OracleHighLevel::argument_mask(const Subgoal& subgoal,
   if (done_ >= static_cast<int>(steps_.size()) || subgoal.type == SubgoalType::kStop) {
     return mask;
   }
+  const OracleStep& step = steps_[done_];
   const std::vector<int> voxels =
-      class_voxels_near_box(map, frame_, steps_[done_].target_box, steps_[done_].argument_class);
+      class_voxels_near_box(map, frame_, step.target_box, step.argument_class);
   if (voxels.empty()) {
     return mask;
   }
+  // Voxels that overlap the target count fully; those merely near it (within 0.5 m, the
+  // reach of target_recall) count less, so that poses are chosen for the object itself
+  // whenever the map has it.
   mask.assign(kNumVoxels, 0.0f);
   for (const int v : voxels) {
+    mask[v] = kNearVoxelWeight;
+  }
+  for (const int v : class_voxels_near_box(map, frame_, step.target_box, step.argument_class,
+                                           kOverlappingVoxelReach)) {
     mask[v] = 1.0f;
   }
   return mask;

@@ -1,9 +1,10 @@
 #pragma once
-// Oracle subgoals (issue: measure the low level before the learned high level exists): the
+// Oracle subgoals, to measure the low level before the learned high level exists: the
 // types and argument classes of the expert plan's interactions, in order, then Stop. The
 // 3D argument mask comes from the agent's own map: the voxels of the argument class near
-// the expert's target object (class_voxels_near_box), empty while the map holds none, which
-// makes the low level explore. The target's box is the only privileged input.
+// the expert's target object (class_voxels_near_box; 1 where they overlap it, less where
+// they are only near), empty while the map holds none, which makes the low level explore.
+// The target's box is the only privileged input.
 
 #include <vector>
 
@@ -21,6 +22,8 @@ struct OracleStep {
 
 class OracleHighLevel : public HighLevelController {
  public:
+  static constexpr float kNearVoxelWeight = 0.4f;
+
   OracleHighLevel(std::vector<OracleStep> steps, const MapFrame& frame);
 
   Subgoal next(const HighLevelInput& input, Rng& rng) override;

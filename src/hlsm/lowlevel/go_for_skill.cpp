@@ -48,6 +48,25 @@ InteractionPose face_mask(const Cell& cell, const std::vector<float>& argument_m
   return pose;
 }
 
+bool mask_in_reach(const Cell& cell, const std::vector<float>& argument_mask) {
+  const Vec3 here = VoxelMap::voxel_center(cell.x, cell.y, 0);
+  const float peak = *std::max_element(argument_mask.begin(), argument_mask.end());
+  for (int x = std::max(0, cell.x - 5); x <= std::min(kMapX - 1, cell.x + 5); ++x) {
+    for (int y = std::max(0, cell.y - 5); y <= std::min(kMapY - 1, cell.y + 5); ++y) {
+      const Vec3 c = VoxelMap::voxel_center(x, y, 0);
+      if (std::hypot(c.x() - here.x(), c.y() - here.y()) > kInteractionReach + 1e-9) {
+        continue;
+      }
+      for (int z = 0; z < kMapZ; ++z) {
+        if (peak > 0.0f && argument_mask[VoxelMap::index(x, y, z)] >= 0.5f * peak) {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 GoForSkill::GoForSkill(const std::vector<float>* argument_mask, SubgoalType type,
                        const InteractionPoseModel* model, TriedPoses* tried)
     : mask_(argument_mask), type_(type), model_(model), tried_(tried) {}
@@ -80,7 +99,9 @@ SkillStep GoForSkill::act(const SkillContext& context) {
           return SkillStep::fail(SkillFailure::kNavigation, "no interaction pose in reach");
         }
         ++poses_;
-        child_ = std::make_unique<GoToSkill>(goal_around(pose->cell), kReplanSteps);
+        pose_ = *pose;
+        tried_->insert({pose_.cell, pose_.yaw_quarters});
+        child_ = std::make_unique<GoToSkill>(goal_around(pose_.cell), kReplanSteps);
         phase_ = Phase::kGo;
         break;
       }
@@ -93,8 +114,18 @@ SkillStep GoForSkill::act(const SkillContext& context) {
           phase_ = Phase::kSample;
           break;
         }
-        const InteractionPose face = face_mask(context.agent(), *mask_);
-        tried_->insert({face.cell, face.yaw_quarters});
+        // The planner may stop near the pose rather than on it (partial credit): face the
+        // mask from where the agent is, if it is still within reach.
+        const Cell here = context.agent();
+        InteractionPose face = pose_;
+        if (here != pose_.cell) {
+          if (!mask_in_reach(here, *mask_)) {
+            phase_ = Phase::kSample;
+            break;
+          }
+          face = face_mask(here, *mask_);
+          tried_->insert({face.cell, face.yaw_quarters});
+        }
         child_ = std::make_unique<TiltToPitchSkill>(face.pitch_degrees);
         rotate_ = std::make_unique<RotateToYawSkill>(face.yaw_quarters);
         phase_ = Phase::kRotate;

@@ -15,6 +15,11 @@ namespace hlsm {
 // mask's centroid from `cell`, the camera 1.576 m above the floor.
 InteractionPose face_mask(const Cell& cell, const std::vector<float>& argument_mask);
 
+// Whether some voxel of the mask (at least half its peak) is within interaction reach
+// (1.25 m horizontally) of the cell's centre.
+inline constexpr double kInteractionReach = 1.25;
+bool mask_in_reach(const Cell& cell, const std::vector<float>& argument_mask);
+
 class GoForSkill : public Skill {
  public:
   static constexpr int kReplanSteps = 50;
@@ -32,6 +37,7 @@ class GoForSkill : public Skill {
   const InteractionPoseModel* model_;
   TriedPoses* tried_;
   Phase phase_ = Phase::kSample;
+  InteractionPose pose_;  // the pose being gone for
   int poses_ = 0;
   bool forgot_tried_ = false;
   std::unique_ptr<Skill> child_;

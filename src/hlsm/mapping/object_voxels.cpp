@@ -6,13 +6,13 @@
 namespace hlsm {
 
 std::vector<int> class_voxels_near_box(const VoxelMap& map, const MapFrame& frame,
-                                       const OrientedBox& box, int cls) {
+                                       const OrientedBox& box, int cls, double reach_limit) {
   std::vector<int> voxels;
   if (cls < 0 || cls >= kNumClasses) {
     return voxels;
   }
   const Vec3 c = frame.to_map(box.center);
-  const double reach = box.half_extents.norm() + kObjectVoxelReach;
+  const double reach = box.half_extents.norm() + reach_limit;
   int x0 = 0;
   int y0 = 0;
   int z0 = 0;
@@ -22,7 +22,7 @@ std::vector<int> class_voxels_near_box(const VoxelMap& map, const MapFrame& fram
     for (int y = std::max(0, y0 - n); y <= std::min(kMapY - 1, y0 + n); ++y) {
       for (int z = 0; z < kMapZ; ++z) {
         if (map.value(x, y, z, cls) > kObjectVoxelThreshold &&
-            box.distance(frame.to_thor(VoxelMap::voxel_center(x, y, z))) <= kObjectVoxelReach) {
+            box.distance(frame.to_thor(VoxelMap::voxel_center(x, y, z))) <= reach_limit) {
           voxels.push_back(VoxelMap::index(x, y, z));
         }
       }

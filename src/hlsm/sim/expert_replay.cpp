@@ -78,8 +78,10 @@ ReplayEpisode replay_trajectory(const SceneAsset& asset, const Trajectory& t, Re
                                 chosen >= 0 ? world.objects()[chosen].type : "", iou});
       action.object_id = chosen >= 0 ? world.objects()[chosen].id : std::string();
       action.mask = recorded;
+      world.set_frame_visibility(visible_in_frame(world, frame));
     }
     const StepResult r = world.step(action);
+    world.clear_frame_visibility();
     if (is_navigation(action.type)) {
       ++e.navigation_actions;
       if (action.type == ActionType::kMoveAhead) {

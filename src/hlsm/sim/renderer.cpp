@@ -667,4 +667,31 @@ int select_object_by_mask(const World& world, const RenderedFrame& frame, const 
   return candidates.front().index;
 }
 
+std::vector<char> visible_in_frame(const World& world, const RenderedFrame& frame) {
+  std::vector<char> visible(world.objects().size(), 0);
+  const AgentState& agent = world.agent();
+  const Mat3 axes = agent.camera_axes();  // right, up, forward
+  const Vec3 eye = agent.camera_position();
+  const double f = (frame.width / 2.0) / std::tan(kHorizontalFovDegrees / 2.0 * kDegToRad);
+  const double limit = kVisibilityDistance * kVisibilityDistance;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+      const std::int32_t id = frame.instance[i];
+      if (id <= 0 || visible[id - 1] != 0) {
+        continue;
+      }
+      const double d = frame.depth[i];
+      const Vec3 p = eye + axes.col(2) * d + axes.col(0) * ((u + 0.5 - frame.width / 2.0) / f * d) -
+                     axes.col(1) * ((v + 0.5 - frame.height / 2.0) / f * d);
+      const double dx = p.x() - agent.x;
+      const double dz = p.z() - agent.z;
+      if (dx * dx + dz * dz <= limit) {
+        visible[id - 1] = 1;
+      }
+    }
+  }
+  return visible;
+}
+
 }  // namespace hlsm

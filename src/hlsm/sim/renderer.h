@@ -52,4 +52,8 @@ class Renderer {
 // the object index, or -1 ("Bad interact mask") when no interactable instance overlaps.
 int select_object_by_mask(const World& world, const RenderedFrame& frame, const BinaryMask& mask);
 
+// AI2-THOR's visibility on the instance buffer: per object, whether some pixel of it lies
+// within 1.5 m of the agent horizontally (pixels back-projected with their depth).
+std::vector<char> visible_in_frame(const World& world, const RenderedFrame& frame);
+
 }  // namespace hlsm

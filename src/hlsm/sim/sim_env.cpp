@@ -56,8 +56,10 @@ Observation SimEnv::step(const Action& action) {
       return observe();
     }
     resolved.object_id = world_.objects()[chosen].id;
+    world_.set_frame_visibility(visible_in_frame(world_, frame_));
   }
   last_result_ = world_.step(resolved);
+  world_.clear_frame_visibility();
   return observe();
 }
 

@@ -174,6 +174,11 @@ bool World::hidden_in_closed_container(int index) const {
 }
 
 bool World::is_visible(int index) const {
+  if (frame_visible_) {
+    return index >= 0 && index < static_cast<int>(frame_visible_->size()) &&
+           (*frame_visible_)[index] != 0 && index != held_ && !objects_[index].is_sliced &&
+           !hidden_in_closed_container(index);
+  }
   return count_visible_points(index, true).clear > 0;
 }
 
@@ -187,6 +192,9 @@ std::string World::explain_visibility(int index) const {
   }
   if (hidden_in_closed_container(index)) {
     return o.id + " is inside a closed container";
+  }
+  if (frame_visible_) {
+    return o.id + " is not visible: not in the frame within 1.5 m";
   }
   const VisibilityCount c = count_visible_points(index, false);
   std::string text = o.id + " is not visible: of " + std::to_string(c.points) + " points, " +

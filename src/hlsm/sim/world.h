@@ -120,6 +120,12 @@ class World {
   // point of the object is inside the image, within 1.5 m of the agent horizontally, and
   // not hidden behind other geometry; nothing inside a closed container, nothing held.
   bool is_visible(int index) const;
+  // Visibility from the rendered frame (visible_in_frame): while set, an object is visible
+  // if it shows in the frame within reach, instead of by its box points. Set by whoever
+  // sends a mask interaction for that one step, so that what the agent saw decides.
+  void set_frame_visibility(std::vector<char> visible) { frame_visible_ = std::move(visible); }
+  void clear_frame_visibility() { frame_visible_.reset(); }
+
   // Why `index` is not visible, for failure messages: how many of its points are near
   // enough, in the image, and which object hides the rest.
   std::string explain_visibility(int index) const;
@@ -174,6 +180,7 @@ class World {
   std::set<std::string> heated_;
   std::set<std::string> cooled_;
   std::set<std::string> cleaned_;
+  std::optional<std::vector<char>> frame_visible_;
 };
 
 }  // namespace hlsm
