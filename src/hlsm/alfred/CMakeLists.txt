@@ -2,6 +2,7 @@ add_library(hlsm_alfred
   data_check.cpp
   dataset.cpp
   goal_conditions.cpp
+  json_fields.cpp
   json_reader.cpp
   layout.cpp
   metrics.cpp
@@ -13,5 +14,6 @@ add_library(hlsm_alfred
   trajectory_reader.cpp
 )
 target_link_libraries(hlsm_alfred
-  PUBLIC hlsm_core
-  PRIVATE simdjson::simdjson nlohmann_json::nlohmann_json)
+  # PUBLIC for json_fields.h, which exposes nlohmann::json.
+  PUBLIC hlsm_core nlohmann_json::nlohmann_json
+  PRIVATE simdjson::simdjson)

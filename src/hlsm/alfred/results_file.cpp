@@ -1,11 +1,11 @@
 #include "hlsm/alfred/results_file.h"
 
-#include <cstdint>
-#include <limits>
+#include <optional>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "hlsm/alfred/json_fields.h"
 #include "hlsm/core/error.h"
 #include "hlsm/core/paths.h"
 
@@ -44,105 +44,7 @@ ordered_json record_to_json(const EpisodeRecord& r) {
   return out;
 }
 
-// Reads known fields out of a parsed file, naming the file and the JSON path on failure.
-class FieldReader {
- public:
-  explicit FieldReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
-    throw DataError(file_, path, problem);
-  }
-
-  static std::string join(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-  }
-  static std::string index(const std::string& parent, std::size_t i) {
-    return parent + "[" + std::to_string(i) + "]";
-  }
-
-  void require_object(const json& value, const std::string& path) const {
-    if (!value.is_object()) {
-      fail(path.empty() ? std::string("<root>") : path,
-           std::string("expected an object, got ") + value.type_name());
-    }
-  }
-
-  // `object` must already be known to be an object.
-  const json& member(const json& object, const std::string& parent, const std::string& key) const {
-    auto it = object.find(key);
-    if (it == object.end()) {
-      fail(join(parent, key), "missing");
-    }
-    return *it;
-  }
-
-  const json& array_member(const json& object, const std::string& parent,
-                           const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_array()) {
-      fail(join(parent, key), std::string("expected an array, got ") + value.type_name());
-    }
-    return value;
-  }
-
-  const json& object_member(const json& object, const std::string& parent,
-                            const std::string& key) const {
-    const json& value = member(object, parent, key);
-    require_object(value, join(parent, key));
-    return value;
-  }
-
-  std::string string_member(const json& object, const std::string& parent,
-                            const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_string()) {
-      fail(join(parent, key), std::string("expected a string, got ") + value.type_name());
-    }
-    return value.get<std::string>();
-  }
-
-  bool bool_member(const json& object, const std::string& parent, const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_boolean()) {
-      fail(join(parent, key), std::string("expected a boolean, got ") + value.type_name());
-    }
-    return value.get<bool>();
-  }
-
-  double number_member(const json& object, const std::string& parent,
-                       const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_number()) {
-      fail(join(parent, key), std::string("expected a number, got ") + value.type_name());
-    }
-    return value.get<double>();
-  }
-
-  // Every count in the schema is a non-negative integer; 3.0 is rejected so a float never
-  // silently truncates.
-  template <typename T>
-  T count_member(const json& object, const std::string& parent, const std::string& key) const {
-    const json& value = member(object, parent, key);
-    const std::string path = join(parent, key);
-    if (!value.is_number_integer()) {
-      fail(path, std::string("expected a non-negative integer, got ") + value.type_name());
-    }
-    if (!value.is_number_unsigned()) {
-      fail(path, "expected a non-negative integer, got " + value.dump());
-    }
-    const auto u = value.get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
-      fail(path, "out of range: " + value.dump());
-    }
-    return static_cast<T>(u);
-  }
-
- private:
-  std::string file_;
-};
-
-MetricSummary summary_from_json(const FieldReader& in, const json& object,
-                                const std::string& path) {
+MetricSummary summary_from_json(const JsonFields& in, const json& object, const std::string& path) {
   MetricSummary s;
   s.episodes = in.count_member<int>(object, path, "episodes");
   s.sr = in.number_member(object, path, "sr");
@@ -156,7 +58,7 @@ MetricSummary summary_from_json(const FieldReader& in, const json& object,
   return s;
 }
 
-EpisodeRecord record_from_json(const FieldReader& in, const json& object, const std::string& path) {
+EpisodeRecord record_from_json(const JsonFields& in, const json& object, const std::string& path) {
   in.require_object(object, path);
   EpisodeRecord r;
   r.trajectory = in.string_member(object, path, "trajectory");
@@ -164,14 +66,14 @@ EpisodeRecord record_from_json(const FieldReader& in, const json& object, const 
   const std::string type = in.string_member(object, path, "task_type");
   const std::optional<TaskType> parsed = parse_task_type(type);
   if (!parsed) {
-    in.fail(FieldReader::join(path, "task_type"), "unknown task type '" + type + "'");
+    in.fail(JsonFields::join(path, "task_type"), "unknown task type '" + type + "'");
   }
   r.task_type = *parsed;
   r.success = in.bool_member(object, path, "success");
   r.goal_conditions_met = in.count_member<int>(object, path, "goal_conditions_met");
   r.goal_conditions_total = in.count_member<int>(object, path, "goal_conditions_total");
   if (r.goal_conditions_met > r.goal_conditions_total) {
-    in.fail(FieldReader::join(path, "goal_conditions_met"),
+    in.fail(JsonFields::join(path, "goal_conditions_met"),
             "exceeds goal_conditions_total (" + std::to_string(r.goal_conditions_met) + " > " +
                 std::to_string(r.goal_conditions_total) + ")");
   }
@@ -215,7 +117,7 @@ ResultsFile results_from_json(const std::string& text, const std::string& name) 
   } catch (const json::parse_error& e) {
     throw DataError(name, "", std::string("malformed JSON: ") + e.what());
   }
-  const FieldReader in(name);
+  const JsonFields in(name);
   in.require_object(root, "");
 
   ResultsFile results;
@@ -226,7 +128,7 @@ ResultsFile results_from_json(const std::string& text, const std::string& name) 
   for (auto it = by_type.begin(); it != by_type.end(); ++it) {
     const std::string& type_name = it.key();
     const json& summary = it.value();
-    const std::string path = FieldReader::join("by_task_type", type_name);
+    const std::string path = JsonFields::join("by_task_type", type_name);
     if (!parse_task_type(type_name)) {
       in.fail(path, "unknown task type '" + type_name + "'");
     }
@@ -238,7 +140,7 @@ ResultsFile results_from_json(const std::string& text, const std::string& name) 
   results.episodes.reserve(records.size());
   for (std::size_t i = 0; i < records.size(); ++i) {
     results.episodes.push_back(
-        record_from_json(in, records[i], FieldReader::index("episode_records", i)));
+        record_from_json(in, records[i], JsonFields::index("episode_records", i)));
   }
   return results;
 }

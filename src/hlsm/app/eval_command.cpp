@@ -246,7 +246,8 @@ void add_eval_commands(CLI::App& app) {
   eval->add_option("--merge", o->merge,
                    "Merge these shard results files (of one run) instead of running")
       ->expected(1, -1);
-  eval->add_option("--only", o->only, "Run only these episode numbers (positions in the run)");
+  eval->add_option("--only", o->only, "Run only these episode numbers (positions in the run)")
+      ->delimiter(',');
   eval->add_flag("--trace", o->trace, "Print every action with what the agent is doing");
   eval->callback([o] { run_eval(*o); });
 }

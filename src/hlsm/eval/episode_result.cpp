@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hlsm/alfred/json_fields.h"
 #include "hlsm/alfred/results_file.h"
 #include "hlsm/core/error.h"
 #include "hlsm/core/paths.h"
@@ -123,100 +123,18 @@ ordered_json extras_to_json(const EpisodeResult& e) {
   return out;
 }
 
-// Reads the extras' fields, naming the file and the JSON path on failure (the standard part
-// is read by results_from_json, whose reader is private to results_file.cpp).
-class ExtrasReader {
- public:
-  explicit ExtrasReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
-    throw DataError(file_, path, problem);
+// The run's modes are "oracle" or "learned".
+std::string mode_member(const JsonFields& in, const json& object, const std::string& parent,
+                        const std::string& key) {
+  std::string mode = in.string_member(object, parent, key);
+  if (mode != "oracle" && mode != "learned") {
+    in.fail(JsonFields::join(parent, key),
+            "expected \"oracle\" or \"learned\", got '" + mode + "'");
   }
+  return mode;
+}
 
-  static std::string join(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-  }
-
-  const json& member(const json& object, const std::string& parent, const std::string& key) const {
-    auto it = object.find(key);
-    if (it == object.end()) {
-      fail(join(parent, key), "missing");
-    }
-    return *it;
-  }
-
-  const json& object_member(const json& object, const std::string& parent,
-                            const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_object()) {
-      fail(join(parent, key), std::string("expected an object, got ") + value.type_name());
-    }
-    return value;
-  }
-
-  std::string string_member(const json& object, const std::string& parent,
-                            const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_string()) {
-      fail(join(parent, key), std::string("expected a string, got ") + value.type_name());
-    }
-    return value.get<std::string>();
-  }
-
-  bool bool_member(const json& object, const std::string& parent, const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_boolean()) {
-      fail(join(parent, key), std::string("expected a boolean, got ") + value.type_name());
-    }
-    return value.get<bool>();
-  }
-
-  // Durations and rates: any finite number >= 0.
-  double seconds_member(const json& object, const std::string& parent,
-                        const std::string& key) const {
-    const json& value = member(object, parent, key);
-    if (!value.is_number()) {
-      fail(join(parent, key), std::string("expected a number, got ") + value.type_name());
-    }
-    const double d = value.get<double>();
-    if (!(d >= 0.0)) {
-      fail(join(parent, key), "expected a non-negative number, got " + value.dump());
-    }
-    return d;
-  }
-
-  // As in results_file.cpp: 3.0 is rejected so a float never silently truncates.
-  template <typename T>
-  T count_member(const json& object, const std::string& parent, const std::string& key) const {
-    const json& value = member(object, parent, key);
-    const std::string path = join(parent, key);
-    if (!value.is_number_integer()) {
-      fail(path, std::string("expected a non-negative integer, got ") + value.type_name());
-    }
-    if (!value.is_number_unsigned()) {
-      fail(path, "expected a non-negative integer, got " + value.dump());
-    }
-    const auto u = value.get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
-      fail(path, "out of range: " + value.dump());
-    }
-    return static_cast<T>(u);
-  }
-
-  std::string mode_member(const json& object, const std::string& parent,
-                          const std::string& key) const {
-    std::string mode = string_member(object, parent, key);
-    if (mode != "oracle" && mode != "learned") {
-      fail(join(parent, key), "expected \"oracle\" or \"learned\", got '" + mode + "'");
-    }
-    return mode;
-  }
-
- private:
-  std::string file_;
-};
-
-void extras_from_json(const ExtrasReader& in, const json& object, const std::string& path,
+void extras_from_json(const JsonFields& in, const json& object, const std::string& path,
                       EpisodeResult& e) {
   e.floor_plan = in.string_member(object, path, "floor_plan");
   e.instruction = in.string_member(object, path, "instruction");
@@ -224,20 +142,20 @@ void extras_from_json(const ExtrasReader& in, const json& object, const std::str
   try {
     e.end = parse_episode_end(end);
   } catch (const std::invalid_argument&) {
-    in.fail(ExtrasReader::join(path, "end"), "unknown episode end '" + end + "'");
+    in.fail(JsonFields::join(path, "end"), "unknown episode end '" + end + "'");
   }
   const std::string category = in.string_member(object, path, "category");
   try {
     e.category = parse_failure_category(category);
   } catch (const std::invalid_argument&) {
-    in.fail(ExtrasReader::join(path, "category"), "unknown failure category '" + category + "'");
+    in.fail(JsonFields::join(path, "category"), "unknown failure category '" + category + "'");
   }
   e.failure_detail = in.string_member(object, path, "failure_detail");
   e.failed_actions = in.count_member<int>(object, path, "failed_actions");
   e.subgoals_done = in.count_member<int>(object, path, "subgoals_done");
   e.subgoals_failed = in.count_member<int>(object, path, "subgoals_failed");
-  e.wall_seconds = in.seconds_member(object, path, "wall_seconds");
-  e.agent_seconds = in.seconds_member(object, path, "agent_seconds");
+  e.wall_seconds = in.non_negative_number_member(object, path, "wall_seconds");
+  e.agent_seconds = in.non_negative_number_member(object, path, "agent_seconds");
 }
 
 }  // namespace
@@ -364,7 +282,7 @@ EvalRun eval_run_from_json(const std::string& text, const std::string& name) {
   // Validates the standard part (and that the text is JSON with an object at the root).
   const ResultsFile results = results_from_json(text, name);
   const json root = json::parse(text);
-  const ExtrasReader in(name);
+  const JsonFields in(name);
 
   EvalRun run;
   const json& run_json = in.object_member(root, "", "run");
@@ -373,8 +291,8 @@ EvalRun eval_run_from_json(const std::string& text, const std::string& name) {
     in.fail("run.split",
             "'" + run.split + "' differs from the top-level split '" + results.metrics.split + "'");
   }
-  run.perception = in.mode_member(run_json, "run", "perception");
-  run.subgoals = in.mode_member(run_json, "run", "subgoals");
+  run.perception = mode_member(in, run_json, "run", "perception");
+  run.subgoals = mode_member(in, run_json, "run", "subgoals");
   run.seed = in.count_member<std::uint64_t>(run_json, "run", "seed");
   run.per_trajectory = in.bool_member(run_json, "run", "per_trajectory");
   run.shard = in.string_member(run_json, "run", "shard");
@@ -388,11 +306,11 @@ EvalRun eval_run_from_json(const std::string& text, const std::string& name) {
   // not recomputed (a writer recomputes them from the records).
   in.count_member<long long>(root, "", "steps");
   in.count_member<long long>(root, "", "failed_actions");
-  run.wall_seconds = in.seconds_member(root, "", "wall_seconds");
-  in.seconds_member(root, "", "agent_ms_per_step");
+  run.wall_seconds = in.non_negative_number_member(root, "", "wall_seconds");
+  in.non_negative_number_member(root, "", "agent_ms_per_step");
   const json& categories = in.object_member(root, "", "failure_categories");
   for (auto it = categories.begin(); it != categories.end(); ++it) {
-    const std::string path = ExtrasReader::join("failure_categories", it.key());
+    const std::string path = JsonFields::join("failure_categories", it.key());
     try {
       parse_failure_category(it.key());
     } catch (const std::invalid_argument&) {
@@ -406,7 +324,7 @@ EvalRun eval_run_from_json(const std::string& text, const std::string& name) {
   for (std::size_t i = 0; i < records.size(); ++i) {
     EpisodeResult episode;
     episode.record = results.episodes[i];
-    extras_from_json(in, records[i], "episode_records[" + std::to_string(i) + "]", episode);
+    extras_from_json(in, records[i], JsonFields::index("episode_records", i), episode);
     run.episodes.push_back(std::move(episode));
   }
   return run;

@@ -448,7 +448,8 @@ class GlRenderer : public Renderer {
     }
     for (int i = 0; i < static_cast<int>(objects.size()); ++i) {
       const SimObject& o = objects[i];
-      if (hidden[i] || o.is_sliced || o.type == "Floor") {
+      // A shelving unit's box encloses its shelves, which are drawn as slabs of their own.
+      if (hidden[i] || o.is_sliced || o.type == "Floor" || o.type == "ShelvingUnit") {
         continue;
       }
       add_object_shape(&vertices, o, i + 1, basins, navigable_);

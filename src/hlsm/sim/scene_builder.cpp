@@ -247,6 +247,8 @@ Vec3 facing_axis(const OrientedBox& box, const Vec3& toward) {
   return best;
 }
 
+constexpr double kWallSetback = 0.1;
+
 void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
   // Inside = navigable cells and every cell under an object of the room (counters hang
   // over cabinets, shelves over counters: the walls stand behind all of them);
@@ -315,8 +317,12 @@ void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
       frontier.push({nx, nz});
     }
   }
-  // A wall runs along each edge between a room cell and an outside cell.
+  // A wall runs along each edge between a room cell and an outside cell, set back by
+  // kWallSetback: the agent's body keeps its centre about 0.2 m from real walls, and what
+  // leans against them (a bat, a mop) stands in that strip. Segments are lengthened by the
+  // same amount so that corners stay closed.
   const double h = kGrid / 2.0;
+  const double m = kWallSetback;
   for (int x = min_x; x <= max_x; ++x) {
     for (int z = min_z; z <= max_z; ++z) {
       if (outside.count(cell_key(x, z)) > 0) {
@@ -325,16 +331,16 @@ void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
       const double cx = x * kGrid;
       const double cz = z * kGrid;
       if (outside.count(cell_key(x + 1, z)) > 0) {
-        walls->push_back({cx + h, cz - h, cx + h, cz + h});
+        walls->push_back({cx + h + m, cz - h - m, cx + h + m, cz + h + m});
       }
       if (outside.count(cell_key(x - 1, z)) > 0) {
-        walls->push_back({cx - h, cz - h, cx - h, cz + h});
+        walls->push_back({cx - h - m, cz - h - m, cx - h - m, cz + h + m});
       }
       if (outside.count(cell_key(x, z + 1)) > 0) {
-        walls->push_back({cx - h, cz + h, cx + h, cz + h});
+        walls->push_back({cx - h - m, cz + h + m, cx + h + m, cz + h + m});
       }
       if (outside.count(cell_key(x, z - 1)) > 0) {
-        walls->push_back({cx - h, cz - h, cx + h, cz - h});
+        walls->push_back({cx - h - m, cz - h - m, cx + h + m, cz - h - m});
       }
     }
   }

@@ -1,0 +1,134 @@
+// The agent in the simulator on real episodes, with oracle perception and oracle
+// subgoals: episodes end by ALFRED's rules, the same seed gives the same episode, and most
+// of a small sample succeed. Skips, saying so, without the shared data or EGL.
+
+#include <gtest/gtest.h>
+
+#include "hlsm/agent/hierarchical_agent.h"
+#include "hlsm/alfred/dataset.h"
+#include "hlsm/core/error.h"
+#include "hlsm/eval/episode_runner.h"
+#include "hlsm/lowlevel/interaction_pose.h"
+#include "hlsm/perception/perception.h"
+#include "hlsm/sim/renderer.h"
+#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/sim_env.h"
+
+#include "test_support.h"
+
+namespace hlsm {
+namespace {
+
+class EvalIntegration : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const auto shared = testing::shared_data();
+    if (!shared) {
+      return;
+    }
+    try {
+      renderer_ = Renderer::create().release();
+    } catch (const Error& e) {
+      no_renderer_ = e.what();
+      return;
+    }
+    cache_ = new testing::TempDir();
+    library_ = new SceneLibrary(SceneLibrary::open(*shared, cache_->path()));
+    const AlfredData data = AlfredData::open(*shared / "alfred");
+    trajectories_ = new std::vector<Trajectory>(data.load_split("valid_unseen"));
+  }
+  static void TearDownTestSuite() {
+    delete trajectories_;
+    delete library_;
+    delete cache_;
+    delete renderer_;
+  }
+  void SetUp() override {
+    if (!no_renderer_.empty()) {
+      GTEST_SKIP() << "no EGL/OpenGL here: " << no_renderer_;
+    }
+    if (library_ == nullptr) {
+      GTEST_SKIP() << "shared data not found (set HLSM_SHARED): integration test skipped";
+    }
+  }
+
+  static EpisodeResult run(std::size_t index, std::uint64_t seed) {
+    auto perception = make_perception("oracle");
+    SimEnvOptions options{true, true};
+    SimEnv env(*library_, renderer_, options);
+    InteractionPoseSampler poses;
+    HierarchicalAgent agent(perception.get(), &poses);
+    const Trajectory& t = (*trajectories_)[index];
+    return run_oracle_episode(env, agent, library_->scene(t.scene.floor_plan), t, 0, seed,
+                              EpisodeLimits{}, nullptr);
+  }
+
+  static inline Renderer* renderer_ = nullptr;
+  static inline std::string no_renderer_;
+  static inline testing::TempDir* cache_ = nullptr;
+  static inline SceneLibrary* library_ = nullptr;
+  static inline std::vector<Trajectory>* trajectories_ = nullptr;
+};
+
+TEST_F(EvalIntegration, SameSeedSameEpisode) {
+  const EpisodeResult a = run(3, 7);
+  const EpisodeResult b = run(3, 7);
+  EXPECT_EQ(a.record.steps, b.record.steps);
+  EXPECT_EQ(a.record.success, b.record.success);
+  EXPECT_EQ(a.record.goal_conditions_met, b.record.goal_conditions_met);
+  EXPECT_EQ(a.failed_actions, b.failed_actions);
+  EXPECT_EQ(a.subgoals_done, b.subgoals_done);
+  EXPECT_EQ(a.failure_detail, b.failure_detail);
+}
+
+TEST_F(EvalIntegration, EpisodesFollowAlfredsLimitsAndMostSucceed) {
+  int successes = 0;
+  const int n = 8;
+  for (int i = 0; i < n; ++i) {
+    const EpisodeResult r = run(static_cast<std::size_t>(i) * 30, 1);
+    SCOPED_TRACE(r.record.trajectory + ": " + r.failure_detail);
+    EXPECT_LE(r.record.steps, 1000);
+    EXPECT_LE(r.failed_actions, 10);
+    EXPECT_EQ(r.record.expert_length, (*trajectories_)[i * 30].expert_length());
+    EXPECT_GT(r.record.goal_conditions_total, 0);
+    if (r.record.success) {
+      ++successes;
+      EXPECT_EQ(r.category, FailureCategory::kNone);
+      EXPECT_EQ(r.end, EpisodeEnd::kStop);
+      EXPECT_EQ(r.record.goal_conditions_met, r.record.goal_conditions_total);
+    } else {
+      EXPECT_NE(r.category, FailureCategory::kNone);
+      EXPECT_FALSE(r.failure_detail.empty());
+    }
+    if (r.end == EpisodeEnd::kFailureLimit) {
+      EXPECT_EQ(r.failed_actions, 10);
+    }
+    if (r.end == EpisodeEnd::kHorizon) {
+      EXPECT_EQ(r.record.steps, 1000);
+    }
+  }
+  // Oracle perception and subgoals: the low level alone should solve most episodes.
+  EXPECT_GE(successes, n / 2);
+}
+
+TEST(Categorize, FollowsHowTheEpisodeEnded) {
+  EXPECT_EQ(categorize(true, EpisodeEnd::kStop, false, false, SkillFailure::kNone, 0, 0),
+            FailureCategory::kNone);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kStop, false, false, SkillFailure::kInteraction, 0, 1),
+            FailureCategory::kWrongObject);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kHorizon, false, true, SkillFailure::kNone, 3, 0),
+            FailureCategory::kTargetNeverFound);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kFailureLimit, false, false, SkillFailure::kNone, 7, 3),
+            FailureCategory::kNavigationBlocked);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kFailureLimit, false, false, SkillFailure::kNone, 2, 8),
+            FailureCategory::kInteractionFailed);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kHorizon, false, false, SkillFailure::kNavigation, 0, 0),
+            FailureCategory::kNavigationBlocked);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kHorizon, false, false, SkillFailure::kNone, 0, 0),
+            FailureCategory::kHorizon);
+  EXPECT_EQ(categorize(false, EpisodeEnd::kStop, true, false, SkillFailure::kTargetNotFound, 0, 0),
+            FailureCategory::kTargetNeverFound);
+}
+
+}  // namespace
+}  // namespace hlsm
