@@ -92,8 +92,7 @@ SkillStep InteractSkill::act(const SkillContext& context) {
                                       subgoal_.argument_class, context.pose->camera());
         const auto action = interaction_action(subgoal_.type);
         if (!action || std::find(sent_mask_.begin(), sent_mask_.end(), 1) == sent_mask_.end()) {
-          result_ = SkillStep::fail(SkillFailure::kInteraction,
-                                    "empty interaction mask for " + subgoal_.describe());
+          result_ = SkillStep::fail(SkillFailure::kInteraction, "empty interaction mask");
           sent_mask_.clear();
           phase_ = Phase::kTiltBack;
           child_ = std::make_unique<TiltToPitchSkill>(kNominalPitch);
@@ -109,8 +108,7 @@ SkillStep InteractSkill::act(const SkillContext& context) {
       case Phase::kResult:
         result_ = context.last_action_success
                       ? SkillStep::pass()
-                      : SkillStep::fail(SkillFailure::kInteraction,
-                                        subgoal_.describe() + ": " + context.last_action_error);
+                      : SkillStep::fail(SkillFailure::kInteraction, context.last_action_error);
         phase_ = Phase::kTiltBack;
         child_ = std::make_unique<TiltToPitchSkill>(kNominalPitch);
         break;

@@ -70,8 +70,8 @@ struct SkillContext {
   ValueIterationPlanner* planner = nullptr;  // shared, so its last values can be shown
 
   Cell agent() const { return agent_cell(*pose); }
-  // The obstacle grid the planner uses: the obstacle channel, bumpers, and the grid's
-  // border; never the agent's own cell.
+  // The obstacle grid the planner uses: the obstacle channel and bumpers, never the
+  // agent's own cell (the planner itself treats cells beyond the grid as obstacles).
   std::vector<float> obstacles() const;
   // 1 where no voxel of the column has been observed.
   std::vector<float> unobserved() const;

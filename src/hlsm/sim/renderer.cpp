@@ -124,8 +124,8 @@ void add_box(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t inst
 
 // Furniture whose box encloses what stands on or in it is drawn as what it is: a slab
 // (counters, tables, shelves: the top 4 cm of the box), an open-topped basin (sinks,
-// bathtubs, pots, bowls, cups), or a box without its front while open (fridges, cabinets,
-// microwaves, safes); everything else as its box.
+// bathtubs, pots, bowls, cups, open drawers), or a box without its front while open
+// (fridges, cabinets, microwaves, safes); everything else as its box.
 enum class Shape { kBox, kSlab, kBasin };
 
 Shape shape_of(std::string_view type) {
@@ -273,7 +273,9 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
                       const std::vector<OrientedBox>& basins,
                       const std::vector<std::array<int, 2>>& navigable) {
   const std::int32_t cls = class_index(o.type);
-  switch (shape_of(o.type)) {
+  // An open drawer shows what is in it from above, like a basin.
+  const Shape shape = o.type == "Drawer" && o.is_open ? Shape::kBasin : shape_of(o.type);
+  switch (shape) {
     case Shape::kSlab: {
       OrientedBox slab = o.box;
       const double thickness = std::min(0.02, slab.half_extents.y());
