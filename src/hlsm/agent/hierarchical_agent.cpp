@@ -97,7 +97,7 @@ std::optional<Action> HierarchicalAgent::next_action(const Observation& observat
   context.planner = &planner_;
 
   if (!init_done_) {
-    const SkillStep step = init_->act(context);
+    SkillStep step = init_->act(context);
     if (step.running()) {
       return step.action;
     }
@@ -108,7 +108,7 @@ std::optional<Action> HierarchicalAgent::next_action(const Observation& observat
       HighLevelInput input{map_.get(), &inventory_, &history_};
       Subgoal subgoal = high_level_->next(input, rng_);
       if (subgoal.type == SubgoalType::kStop) {
-        log_.push_back("Stop");
+        log_.emplace_back("Stop");
         return Action::navigation(ActionType::kStop);
       }
       const std::string description = subgoal.describe();
@@ -123,7 +123,7 @@ std::optional<Action> HierarchicalAgent::next_action(const Observation& observat
       skill_ = std::make_unique<InteractSkill>(std::move(subgoal), std::move(source), pose_model_,
                                                &tried_);
     }
-    const SkillStep step = skill_->act(context);
+    SkillStep step = skill_->act(context);
     if (step.running()) {
       return step.action;
     }

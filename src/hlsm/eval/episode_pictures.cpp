@@ -31,12 +31,12 @@ EpisodePictures write_episode_pictures(const std::filesystem::path& dir, const s
   }
   write_png(sub / (stem + "_map.png"), kMapY * kScale, kMapX * kScale, 3, map);
   pictures.images.push_back("episodes/" + stem + "_map.png");
-  pictures.captions.push_back("final map, path in white (start green, end red); map +x is up");
+  pictures.captions.emplace_back("final map, path in white (start green, end red); map +x is up");
   if (!agent.planner().values().empty()) {
     write_png(sub / (stem + "_value.png"), kMapY * kScale, kMapX * kScale, 3,
               grid_heat_image(agent.planner().values(), kScale));
     pictures.images.push_back("episodes/" + stem + "_value.png");
-    pictures.captions.push_back("the planner's last value function (dark low, yellow high)");
+    pictures.captions.emplace_back("the planner's last value function (dark low, yellow high)");
   }
   return pictures;
 }

@@ -36,7 +36,7 @@ SkillStep ExploreSkill::act(const SkillContext& context) {
         break;
       case Phase::kNavigate: {
         if (go_to_) {
-          const SkillStep step = run_child(&go_to_, context);
+          SkillStep step = run_child(&go_to_, context);
           if (step.running()) {
             ++steps_;
             return step;

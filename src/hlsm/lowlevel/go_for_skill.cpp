@@ -106,7 +106,7 @@ SkillStep GoForSkill::act(const SkillContext& context) {
         break;
       }
       case Phase::kGo: {
-        const SkillStep step = run_child(&child_, context);
+        SkillStep step = run_child(&child_, context);
         if (step.running()) {
           return step;
         }
@@ -132,7 +132,7 @@ SkillStep GoForSkill::act(const SkillContext& context) {
         break;
       }
       case Phase::kRotate: {
-        const SkillStep step = run_child(&rotate_, context);
+        SkillStep step = run_child(&rotate_, context);
         if (step.running()) {
           return step;
         }
@@ -140,7 +140,7 @@ SkillStep GoForSkill::act(const SkillContext& context) {
         break;
       }
       case Phase::kTilt: {
-        const SkillStep step = run_child(&child_, context);
+        SkillStep step = run_child(&child_, context);
         if (step.running()) {
           return step;
         }

@@ -57,7 +57,7 @@ SkillStep InteractSkill::act(const SkillContext& context) {
         phase_ = Phase::kExplore;
         break;
       case Phase::kExplore: {
-        const SkillStep step = run_child(&child_, context);
+        SkillStep step = run_child(&child_, context);
         if (step.running()) {
           return step;
         }
@@ -72,7 +72,7 @@ SkillStep InteractSkill::act(const SkillContext& context) {
           child_ =
               std::make_unique<GoForSkill>(&subgoal_.argument_mask, subgoal_.type, model_, tried_);
         }
-        const SkillStep step = run_child(&child_, context);
+        SkillStep step = run_child(&child_, context);
         if (step.running()) {
           return step;
         }
@@ -113,7 +113,7 @@ SkillStep InteractSkill::act(const SkillContext& context) {
         child_ = std::make_unique<TiltToPitchSkill>(kNominalPitch);
         break;
       case Phase::kTiltBack: {
-        const SkillStep step = run_child(&child_, context);
+        SkillStep step = run_child(&child_, context);
         if (step.running()) {
           return step;
         }

@@ -82,7 +82,7 @@ std::optional<InteractionPose> InteractionPoseSampler::sample(const InteractionP
   if (obstacle == nullptr) {
     // Without an explicit obstacle map, the map's obstacle affordance (channel 1).
     const std::vector<float> a = query.map->affordances();
-    derived_obstacle.assign(a.begin() + kGridCells, a.begin() + 2 * kGridCells);
+    derived_obstacle.assign(a.begin() + kGridCells, a.begin() + std::ptrdiff_t{2} * kGridCells);
     obstacle = &derived_obstacle;
   }
   if (obstacle->size() != static_cast<std::size_t>(kGridCells)) {

@@ -25,7 +25,8 @@ std::array<bool, 4> NavigationMemory::failed_from(const Cell& c) const {
 }
 
 std::vector<float> SkillContext::obstacles() const {
-  std::vector<float> grid(affordances->begin() + kGridCells, affordances->begin() + 2 * kGridCells);
+  std::vector<float> grid(affordances->begin() + kGridCells,
+                          affordances->begin() + std::ptrdiff_t{2} * kGridCells);
   for (const Cell& b : memory->bumpers()) {
     if (in_grid(b.x, b.y)) {
       grid[cell_index(b)] = 1.0f;

@@ -53,8 +53,8 @@ void check_size(const std::vector<float>& map, const char* field) {
 // their ties are exact ties.
 void row_sums(const float* v, float* r) {
   for (int px = 0; px < kMapX + 2; ++px) {
-    const float* row = v + px * kPad;
-    float* out = r + px * kPad;
+    const float* row = v + static_cast<std::ptrdiff_t>(px) * kPad;
+    float* out = r + static_cast<std::ptrdiff_t>(px) * kPad;
     for (int y = 1; y <= kMapY; ++y) {
       out[y] = row[y] + (row[y - 1] + row[y + 1]);
     }
