@@ -50,6 +50,7 @@ struct MapReplayStats {
   double pose_error_max = 0.0;
   long long steps = 0;
   double update_seconds = 0.0;
+  std::vector<std::string> missed;  // "<trajectory> step <i>: <action> <objectId>"
 };
 
 void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer,
@@ -94,7 +95,9 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
     stats->pose_error_max = std::max(stats->pose_error_max, position + yaw + pitch);
   };
   observe();
-  for (const Action& action : actions) {
+  for (std::size_t k = 0; k < actions.size(); ++k) {
+    const Action& action = actions[k];
+    const int step = static_cast<int>(k) - 4;  // index into low_actions (after the 4 turns)
     if (is_interaction(action.type)) {
       const int target = world.find(action.object_id);
       ++stats->interactions;
@@ -106,6 +109,9 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
                .empty()) {
         ++stats->recalled;
         ++by_type[1];
+      } else {
+        stats->missed.push_back(t.split_key + " step " + std::to_string(step) + ": " +
+                                std::string(action_name(action.type)) + " " + action.object_id);
       }
     }
     const StepResult r = world.step(action);
@@ -178,6 +184,7 @@ void run_map_replay(const MapOptions& o) {
                         {"target_recall", static_cast<double>(counts[1]) / counts[0]}};
     }
     j["by_action_and_target_type"] = by_target;
+    j["missed"] = stats.missed;
     write_file_atomically(o.json_path, j.dump(2) + "\n");
   }
 }

@@ -301,7 +301,10 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
       const bool hinged =
           o.is_open && !o.front.isZero() &&
           (o.type == "Fridge" || o.type == "Cabinet" || o.type == "Microwave" || o.type == "Safe");
-      add_box(out, o.box, instance, cls, hinged ? o.front : Vec3::Zero());
+      // A coffee machine's box takes in the recess where a mug stands: it is drawn open
+      // at the front so the mug shows.
+      const bool open_front = hinged || (o.type == "CoffeeMachine" && !o.front.isZero());
+      add_box(out, o.box, instance, cls, open_front ? o.front : Vec3::Zero());
       if (hinged && !o.hinge.isZero()) {
         add_box(out, open_door(o), instance, cls, Vec3::Zero());
       }

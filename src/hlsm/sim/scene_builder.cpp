@@ -539,8 +539,10 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   }
   asset.navigable.assign(cells.begin(), cells.end());
 
+  // Fronts of openables, and of coffee machines (drawn open at the front, where the mug
+  // stands).
   for (StaticObject& o : asset.objects) {
-    if (!o.flags.openable) {
+    if (!o.flags.openable && o.object_type != "CoffeeMachine") {
       continue;
     }
     const auto pose = s.layout.openable.find(o.object_id);
