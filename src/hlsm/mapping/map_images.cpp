@@ -63,7 +63,33 @@ std::vector<std::uint8_t> frame_strip_row(const Image& rgb, const Percept& perce
                                           const VoxelMap& map) {
   constexpr int kSize = 300;
   std::vector<std::uint8_t> row(static_cast<std::size_t>(kStripWidth) * kSize * 3, 0);
-  const auto top = top_down_image(map, 4);  // 244 x 244
+  // The map panel shows the observed part of the map (a square of at least 16 cells), as
+  // large as the panel allows, map +x up.
+  const auto top = top_down_image(map, 1);  // 61 x 61, row = 60 - x, column = 60 - y
+  int lo_r = kMapX;
+  int hi_r = -1;
+  int lo_c = kMapY;
+  int hi_c = -1;
+  for (int r = 0; r < kMapX; ++r) {
+    for (int c = 0; c < kMapY; ++c) {
+      const std::uint8_t* p = &top[(static_cast<std::size_t>(r) * kMapY + c) * 3];
+      if (p[0] != 0 || p[1] != 0 || p[2] != 0) {
+        lo_r = std::min(lo_r, r);
+        hi_r = std::max(hi_r, r);
+        lo_c = std::min(lo_c, c);
+        hi_c = std::max(hi_c, c);
+      }
+    }
+  }
+  if (hi_r < 0) {
+    lo_r = lo_c = 0;
+    hi_r = kMapX - 1;
+    hi_c = kMapY - 1;
+  }
+  const int side = std::max({hi_r - lo_r + 1, hi_c - lo_c + 1, 16});
+  const int r0 = std::clamp((lo_r + hi_r + 1 - side) / 2, 0, kMapX - side);
+  const int c0 = std::clamp((lo_c + hi_c + 1 - side) / 2, 0, kMapY - side);
+  constexpr int kPanel = 280;
   const int pixels = percept.width * percept.height;
   for (int y = 0; y < kSize; ++y) {
     for (int x = 0; x < kSize; ++x) {
@@ -92,11 +118,13 @@ std::vector<std::uint8_t> frame_strip_row(const Image& rgb, const Percept& perce
           out[1800 + c] = grey;
         }
       }
-      const int ty = y - 28;
-      const int tx = x - 28;
-      if (ty >= 0 && ty < 244 && tx >= 0 && tx < 244) {
+      const int ty = y - (kSize - kPanel) / 2;
+      const int tx = x - (kSize - kPanel) / 2;
+      if (ty >= 0 && ty < kPanel && tx >= 0 && tx < kPanel) {
+        const int r = r0 + ty * side / kPanel;
+        const int q = c0 + tx * side / kPanel;
         for (int c = 0; c < 3; ++c) {
-          out[2700 + c] = top[(static_cast<std::size_t>(ty) * 244 + tx) * 3 + c];
+          out[2700 + c] = top[(static_cast<std::size_t>(r) * kMapY + q) * 3 + c];
         }
       }
     }
