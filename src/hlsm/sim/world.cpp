@@ -417,6 +417,10 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
       local.y() = r.half_extents.y() + half.y();
       break;
     case Placement::kBowl:
+      // What is put in a basin (a sink, a bowl, a pot) comes to rest at its bottom, in the
+      // middle, not against the rim nearest the agent where the rim would hide it.
+      local.x() = 0.0;
+      local.z() = 0.0;
       local.y() = -r.half_extents.y() + half.y();
       break;
     case Placement::kIn: {
