@@ -57,7 +57,52 @@ SkillStep InteractSkill::act(const SkillContext& context) {
         });
         phase_ = Phase::kExplore;
         break;
-      case Phase::kExplore:
+      case Phase::kExplore: {
+        SkillStep step = run_child(&child_, context);
+        if (step.running()) {
+          return step;
+        }
+        if (step.status == SkillStatus::kFailed) {
+          return step;
+        }
+        phase_ = Phase::kGoFor;
+        break;
+      }
+      case Phase::kGoFor: {
+        if (!child_) {
+          child_ =
+              std::make_unique<GoForSkill>(&subgoal_.argument_mask, subgoal_.type, model_, tried_);
+        }
+        SkillStep step = run_child(&child_, context);
+        if (step.running()) {
+          acted_ = true;
+          return step;
+        }
+        if (step.status == SkillStatus::kFailed) {
+          if (acted_ || repositioned_) {
+            return step;
+          }
+          // No pose could even be tried from here (the map shows none reachable): walk
+          // and look around once, then try again, rather than fail on the spot forever.
+          repositioned_ = true;
+          child_ = std::make_unique<ExploreSkill>([](const VoxelMap&) { return false; }, 1);
+          phase_ = Phase::kReposition;
+          break;
+        }
+        phase_ = Phase::kInteract;
+        break;
+      }
+      case Phase::kReposition: {
+        SkillStep step = run_child(&child_, context);
+        if (step.running()) {
+          return step;
+        }
+        if (step.status == SkillStatus::kFailed) {
+          return step;
+        }
+        phase_ = Phase::kGoFor;
+        break;
+      }
       case Phase::kInteract: {
         // The map is freshest now, from the interaction pose.
         std::vector<float> fresh = source_(*context.map);
