@@ -240,12 +240,10 @@ TEST(HierarchicalAgent, AFailedInteractionIsReportedAndTheHighLevelAskedAgain) {
 }
 
 TEST(HierarchicalAgent, ASubgoalThatFailsWithoutActingIsReportedAndReplannedInTheSameStep) {
-  // The pose is where the agent stands, facing the way it faces, but the segmentation shows
-  // no apple: the interaction mask is empty and the skill fails without an action.
-  FixedPerception perception(flat_percept(class_index("Floor")));
-  AgentCellPoseModel here(true);
-  HierarchicalAgent agent(&perception, &here);
   const int apple = class_index("Apple");
+  FixedPerception perception(flat_percept(apple));
+  AgentCellPoseModel no_poses(false);  // GoFor finds nowhere to stand
+  HierarchicalAgent agent(&perception, &no_poses);
   ScriptedHighLevel high({subgoal(SubgoalType::kPickup, apple, mask_ahead()),
                           subgoal(SubgoalType::kOpen, class_index("Fridge"), mask_ahead()),
                           subgoal(SubgoalType::kStop)});
@@ -258,19 +256,20 @@ TEST(HierarchicalAgent, ASubgoalThatFailsWithoutActingIsReportedAndReplannedInTh
                                      {SubgoalType::kPickup, false}, {SubgoalType::kOpen, false}}));
   EXPECT_EQ(high.next_calls, 3);
   EXPECT_EQ(agent.subgoals_failed(), 2);
-  EXPECT_EQ(agent.last_failure(), SkillFailure::kInteraction);
-  EXPECT_EQ(agent.last_failure_detail(), "Open Fridge: empty interaction mask");
+  EXPECT_EQ(agent.last_failure(), SkillFailure::kNavigation);
+  EXPECT_EQ(agent.last_failure_detail(), "Open Fridge: no interaction pose in reach");
   EXPECT_FALSE(agent.gave_up());
-  EXPECT_EQ(agent.log(),
-            (std::vector<std::string>{"Pickup Apple: failed, empty interaction mask",
-                                      "Open Fridge: failed, empty interaction mask", "Stop"}));
+  EXPECT_EQ(agent.log(), (std::vector<std::string>{
+                             "Pickup Apple: failed, no interaction pose in reach",
+                             "Open Fridge: failed, no interaction pose in reach", "Stop"}));
 }
 
 TEST(HierarchicalAgent, GivesUpWhenEverySubgoalFailsWithoutActing) {
-  FixedPerception perception(flat_percept(class_index("Floor")));
-  AgentCellPoseModel here(true);
-  HierarchicalAgent agent(&perception, &here);
-  ScriptedHighLevel high({subgoal(SubgoalType::kPickup, class_index("Apple"), mask_ahead())});
+  const int apple = class_index("Apple");
+  FixedPerception perception(flat_percept(apple));
+  AgentCellPoseModel no_poses(false);
+  HierarchicalAgent agent(&perception, &no_poses);
+  ScriptedHighLevel high({subgoal(SubgoalType::kPickup, apple, mask_ahead())});
   agent.reset(&high, 1);
   for (int i = 0; i < 4; ++i) {
     ASSERT_EQ(agent.act(outcome(true)).type, ActionType::kRotateLeft);
@@ -282,25 +281,6 @@ TEST(HierarchicalAgent, GivesUpWhenEverySubgoalFailsWithoutActing) {
             (std::vector<std::pair<SubgoalType, bool>>(HierarchicalAgent::kMaxSubgoalsPerStep,
                                                        {SubgoalType::kPickup, false})));
   EXPECT_EQ(agent.subgoals_failed(), HierarchicalAgent::kMaxSubgoalsPerStep);
-}
-
-TEST(HierarchicalAgent, AGoForThatCannotStartLooksAroundOnceBeforeFailing) {
-  const int apple = class_index("Apple");
-  FixedPerception perception(flat_percept(apple));
-  AgentCellPoseModel no_poses(false);  // GoFor finds nowhere to stand
-  HierarchicalAgent agent(&perception, &no_poses);
-  ScriptedHighLevel high({subgoal(SubgoalType::kPickup, apple, mask_ahead())});
-  agent.reset(&high, 1);
-  for (int i = 0; i < 4; ++i) {
-    ASSERT_EQ(agent.act(outcome(true)).type, ActionType::kRotateLeft);
-  }
-  // Instead of failing on the spot, the skill walks and looks around (Explore's 3 turns
-  // first), and the high level hears nothing yet.
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(agent.act(outcome(true)).type, ActionType::kRotateLeft);
-  }
-  EXPECT_TRUE(high.finished_calls.empty());
-  EXPECT_FALSE(agent.gave_up());
 }
 
 // Runs `steps` actions of an episode where every action succeeds (or every MoveAhead fails).

@@ -238,28 +238,3 @@ TEST(InteractionPose, RejectsAQueryWithoutMapOrMask) {
 
 }  // namespace
 }  // namespace hlsm
-
-namespace hlsm {
-namespace {
-
-TEST(ReachableCells, StopAtObstaclesAndGoThroughGaps) {
-  std::vector<float> obstacle(kGridCells, 0.0f);
-  for (int y = 0; y < kMapY; ++y) {
-    obstacle[cell_index(35, y)] = 1.0f;  // a wall across the grid at x = 35
-  }
-  auto reached = reachable_cells(obstacle, {30, 30});
-  EXPECT_EQ(reached[cell_index(30, 30)], 1);
-  EXPECT_EQ(reached[cell_index(34, 0)], 1);
-  EXPECT_EQ(reached[cell_index(35, 30)], 0);
-  EXPECT_EQ(reached[cell_index(40, 30)], 0);
-  obstacle[cell_index(35, 10)] = 0.4f;  // a gap (values up to 0.5 are free)
-  reached = reachable_cells(obstacle, {30, 30});
-  EXPECT_EQ(reached[cell_index(40, 30)], 1);
-  EXPECT_EQ(reached[cell_index(60, 60)], 1);
-  // Outside the grid, or a wrongly sized map: nothing is reachable.
-  EXPECT_EQ(reachable_cells(obstacle, {-1, 0})[cell_index(0, 0)], 0);
-  EXPECT_EQ(reachable_cells(std::vector<float>(3, 0.0f), {30, 30})[cell_index(30, 30)], 0);
-}
-
-}  // namespace
-}  // namespace hlsm

@@ -15,8 +15,7 @@ constexpr std::array<ActionType, 5> kLookAround = {ActionType::kLookUp, ActionTy
 
 }  // namespace
 
-ExploreSkill::ExploreSkill(std::function<bool(const VoxelMap&)> found, int rounds)
-    : found_(std::move(found)), rounds_(rounds) {}
+ExploreSkill::ExploreSkill(std::function<bool(const VoxelMap&)> found) : found_(std::move(found)) {}
 
 SkillStep ExploreSkill::act(const SkillContext& context) {
   if (found_(*context.map)) {
@@ -63,9 +62,6 @@ SkillStep ExploreSkill::act(const SkillContext& context) {
       case Phase::kLookAround:
         if (turn_ < static_cast<int>(kLookAround.size())) {
           return SkillStep::run(Action::navigation(kLookAround[turn_++]));
-        }
-        if (rounds_ > 0 && ++rounds_done_ >= rounds_) {
-          return SkillStep::pass();
         }
         phase_ = Phase::kNavigate;
         goals_ = 0;

@@ -16,17 +16,13 @@ class ExploreSkill : public Skill {
   static constexpr int kGoalsPerRound = 3;
   static constexpr int kStepsPerRound = 40;
 
-  // `rounds` > 0 passes after that many rounds (walks and look-arounds) even if nothing
-  // is found: a change of view for a skill that is stuck where it stands.
-  explicit ExploreSkill(std::function<bool(const VoxelMap&)> found, int rounds = 0);
+  explicit ExploreSkill(std::function<bool(const VoxelMap&)> found);
   SkillStep act(const SkillContext& context) override;
   std::string name() const override { return "Explore"; }
 
  private:
   enum class Phase { kTurn, kNavigate, kLookAround };
   std::function<bool(const VoxelMap&)> found_;
-  int rounds_;
-  int rounds_done_ = 0;
   Phase phase_ = Phase::kTurn;
   int turn_ = 0;   // actions done of the current look-around
   int goals_ = 0;  // goals of this round

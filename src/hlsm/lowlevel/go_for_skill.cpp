@@ -88,9 +88,6 @@ SkillStep GoForSkill::act(const SkillContext& context) {
         query.agent = context.agent();
         query.obstacle = &obstacles;
         query.tried = tried_;
-        // Only poses the agent can walk to: the planner would stop short of the others.
-        const std::vector<std::uint8_t> reachable = reachable_cells(obstacles, context.agent());
-        query.reachable = &reachable;
         auto pose = model_->sample(query, *context.rng);
         if (!pose && !forgot_tried_ && !tried_->empty()) {
           // Every pose was tried: start over rather than give up on the subgoal.

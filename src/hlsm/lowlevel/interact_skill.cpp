@@ -28,7 +28,6 @@ std::string InteractSkill::phase_name() const {
     case Phase::kExplore:
       return "Explore";
     case Phase::kGoFor:
-    case Phase::kReposition:
       return "GoFor";
     case Phase::kInteract:
     case Phase::kResult:
@@ -75,32 +74,12 @@ SkillStep InteractSkill::act(const SkillContext& context) {
         }
         SkillStep step = run_child(&child_, context);
         if (step.running()) {
-          acted_ = true;
           return step;
         }
         if (step.status == SkillStatus::kFailed) {
-          if (acted_ || repositioned_) {
-            return step;
-          }
-          // No pose could even be tried from here (the map shows none reachable): walk
-          // and look around once, then try again, rather than fail on the spot forever.
-          repositioned_ = true;
-          child_ = std::make_unique<ExploreSkill>([](const VoxelMap&) { return false; }, 1);
-          phase_ = Phase::kReposition;
-          break;
+          return step;
         }
         phase_ = Phase::kInteract;
-        break;
-      }
-      case Phase::kReposition: {
-        SkillStep step = run_child(&child_, context);
-        if (step.running()) {
-          return step;
-        }
-        if (step.status == SkillStatus::kFailed) {
-          return step;
-        }
-        phase_ = Phase::kGoFor;
         break;
       }
       case Phase::kInteract: {

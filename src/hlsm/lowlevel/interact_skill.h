@@ -36,7 +36,7 @@ class InteractSkill : public Skill {
   const std::vector<std::uint8_t>& sent_mask() const { return sent_mask_; }
 
  private:
-  enum class Phase { kStart, kExplore, kGoFor, kReposition, kInteract, kResult, kTiltBack };
+  enum class Phase { kStart, kExplore, kGoFor, kInteract, kResult, kTiltBack };
   Subgoal subgoal_;
   ArgumentMaskSource source_;
   const InteractionPoseModel* model_;
@@ -45,8 +45,6 @@ class InteractSkill : public Skill {
   std::unique_ptr<Skill> child_;
   SkillStep result_;
   std::vector<std::uint8_t> sent_mask_;
-  bool acted_ = false;         // GoFor has sent an action
-  bool repositioned_ = false;  // the one walk-and-look-around when GoFor could not start
 };
 
 }  // namespace hlsm

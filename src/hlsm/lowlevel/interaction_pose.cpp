@@ -68,28 +68,6 @@ bool column_observed(const VoxelMap& map, int x, int y) {
 
 }  // namespace
 
-std::vector<std::uint8_t> reachable_cells(const std::vector<float>& obstacle, const Cell& from) {
-  std::vector<std::uint8_t> reached(kGridCells, 0);
-  if (!in_grid(from.x, from.y) || obstacle.size() != static_cast<std::size_t>(kGridCells)) {
-    return reached;
-  }
-  std::vector<Cell> frontier = {from};
-  reached[cell_index(from)] = 1;
-  while (!frontier.empty()) {
-    const Cell c = frontier.back();
-    frontier.pop_back();
-    for (int h = 0; h < 4; ++h) {
-      const int x = c.x + kHeadingDx[h];
-      const int y = c.y + kHeadingDy[h];
-      if (in_grid(x, y) && reached[cell_index(x, y)] == 0 && obstacle[cell_index(x, y)] <= 0.5f) {
-        reached[cell_index(x, y)] = 1;
-        frontier.push_back({x, y});
-      }
-    }
-  }
-  return reached;
-}
-
 std::optional<InteractionPose> InteractionPoseSampler::sample(const InteractionPoseQuery& query,
                                                               Rng& rng) const {
   if (query.map == nullptr || query.argument_mask == nullptr) {
@@ -163,7 +141,6 @@ std::optional<InteractionPose> InteractionPoseSampler::sample(const InteractionP
     for (int y = y_lo; y <= y_hi; ++y) {
       // Standing cells: obstacle-free, observed floor, not where the object itself is.
       if ((*obstacle)[cell_index(x, y)] > 0.5f || in_mask[cell_index(x, y)] != 0 ||
-          (query.reachable != nullptr && (*query.reachable)[cell_index(x, y)] == 0) ||
           !column_observed(*query.map, x, y)) {
         continue;
       }

@@ -4,7 +4,6 @@
 // learned navigation model (hlsm_reference.md §4, NavModel) will implement; for now a
 // hand-written sampler stands behind it.
 
-#include <cstdint>
 #include <optional>
 #include <set>
 #include <tuple>
@@ -36,13 +35,7 @@ struct InteractionPoseQuery {
   Cell agent;
   const std::vector<float>* obstacle = nullptr;  // [x][y] obstacles (bumpers included)
   const TriedPoses* tried = nullptr;
-  // [x][y] 1 where the agent can walk to (reachable_cells); null: every free cell.
-  const std::vector<std::uint8_t>* reachable = nullptr;
 };
-
-// The cells connected to `from` through cells whose obstacle value is at most 0.5
-// (4-neighbours; unobserved cells count as free), [x][y].
-std::vector<std::uint8_t> reachable_cells(const std::vector<float>& obstacle, const Cell& from);
 
 class InteractionPoseModel {
  public:
