@@ -16,6 +16,8 @@
 
 #include "hlsm/core/ontology.h"
 
+#include "percept_fixtures.h"
+
 namespace hlsm {
 namespace {
 
@@ -92,25 +94,7 @@ class AgentCellPoseModel : public InteractionPoseModel {
 // labelled `floor_cls`: the same from every heading and cell, so a fixed percept stays
 // plausible while the agent turns and walks.
 Percept floor_percept(int floor_cls) {
-  const CameraIntrinsics k;
-  CameraPose cam;
-  cam.pitch = M_PI / 6.0;
-  const Mat3 r = cam.rotation();
-  std::vector<float> depth(kW * kH, 0.0f);
-  std::vector<int> labels(kW * kH, -1);
-  for (int v = 0; v < kH; ++v) {
-    for (int u = 0; u < kW; ++u) {
-      const Vec3 ray = r * Vec3((u + 0.5 - k.cx) / k.focal, (v + 0.5 - k.cy) / k.focal, 1.0);
-      if (ray.z() < 0.0) {
-        const double t = cam.position.z() / -ray.z();
-        if (t <= 5.0) {
-          depth[v * kW + u] = static_cast<float>(t);
-          labels[v * kW + u] = floor_cls;
-        }
-      }
-    }
-  }
-  return Percept::from_labels(depth, labels, kW, kH);
+  return testing::floor_percept(floor_cls, 5.0);
 }
 
 // Every pixel 2 m away, of class `cls`.

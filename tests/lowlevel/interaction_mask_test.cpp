@@ -11,19 +11,15 @@
 
 #include "hlsm/core/ontology.h"
 
+#include "percept_fixtures.h"
+
 namespace hlsm {
 namespace {
 
 constexpr int kW = 300;
 constexpr int kH = 300;
 
-CameraPose level_camera() {
-  CameraPose c;
-  c.position = Vec3(0.0, 0.0, 1.576);
-  c.yaw = 0.0;
-  c.pitch = 0.0;
-  return c;
-}
+using testing::level_camera;
 
 // Every pixel labelled `cls` where `has(u, v)`, nothing elsewhere; depth is irrelevant.
 template <typename F>

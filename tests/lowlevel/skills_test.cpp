@@ -22,6 +22,8 @@
 #include "hlsm/lowlevel/primitive_skills.h"
 #include "hlsm/lowlevel/skill.h"
 
+#include "percept_fixtures.h"
+
 namespace hlsm {
 namespace {
 
@@ -561,22 +563,7 @@ TEST(ExploreSkill, StartsWithThreeRotateLeftAndStopsWhenFound) {
 
 // The floor seen from the start's camera (pitched 30 degrees down), up to `max_depth`.
 Percept floor_percept(double max_depth) {
-  const CameraIntrinsics k;
-  CameraPose cam;
-  cam.pitch = M_PI / 6.0;
-  const Mat3 r = cam.rotation();
-  std::vector<float> depth(kW * kH, 0.0f);
-  std::vector<int> labels(kW * kH, -1);
-  for (int v = 0; v < kH; ++v) {
-    for (int u = 0; u < kW; ++u) {
-      const Vec3 ray = r * Vec3((u + 0.5 - k.cx) / k.focal, (v + 0.5 - k.cy) / k.focal, 1.0);
-      if (ray.z() < 0.0 && cam.position.z() / -ray.z() <= max_depth) {
-        depth[v * kW + u] = static_cast<float>(cam.position.z() / -ray.z());
-        labels[v * kW + u] = class_index("Floor");
-      }
-    }
-  }
-  return Percept::from_labels(depth, labels, kW, kH);
+  return testing::floor_percept(class_index("Floor"), max_depth);
 }
 
 // Explore for `steps` actions on a map of the floor seen all around from the start up to

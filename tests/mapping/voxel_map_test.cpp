@@ -6,20 +6,15 @@
 
 #include "hlsm/mapping/pose_tracker.h"
 
+#include "percept_fixtures.h"
+
 namespace hlsm {
 namespace {
 
 constexpr int kW = 300;
 constexpr int kH = 300;
 
-// A level camera at the start (map origin, 1.576 m up) looking along +x.
-CameraPose level_camera() {
-  CameraPose c;
-  c.position = Vec3(0.0, 0.0, 1.576);
-  c.yaw = 0.0;
-  c.pitch = 0.0;
-  return c;
-}
+using testing::level_camera;
 
 // Every pixel sees a wall plane at forward distance `distance`, class `cls`.
 Percept wall_percept(float distance, int cls) {
