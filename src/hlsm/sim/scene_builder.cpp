@@ -290,6 +290,28 @@ void flatten_against_wall(StaticObject* o) {
   b.half_extents[k] = kWallPanel;
 }
 
+// A shelf's metadata box is its board and the space above it, up to the next board: the
+// pivot (the id's height) sits at the box's bottom, where what stands on the shelf stands
+// and where ALFRED's masks of the shelf are. Drawn at the box's top, the board hung up to
+// 0.3 m too high, among what stands on the shelf below. Such a box becomes the board at its
+// bottom (also where the pivot is a few centimetres up: FloorPlan227's cards lie lower).
+// A pivot away from the box (a shelf matched to another object's box) leaves it alone.
+constexpr double kShelfBoard = 0.02;  // thickness
+constexpr double kPivotSlack = 0.03;  // how far outside the box the pivot may lie
+
+void shelf_board(StaticObject* o) {
+  OrientedBox& b = o->box;
+  if (o->object_type != "Shelf" || std::fabs(b.axes(1, 1)) < 0.99) {
+    return;
+  }
+  const double pivot = id_position(o->object_id).y();
+  if (pivot < b.min_y() - kPivotSlack || pivot > b.max_y() + kPivotSlack) {
+    return;
+  }
+  b.center.y() = b.min_y() + kShelfBoard / 2.0;
+  b.half_extents.y() = kShelfBoard / 2.0;
+}
+
 void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
   // Inside = navigable cells and every cell under an object of the room (counters hang
   // over cabinets, shelves over counters: the walls stand behind all of them);
@@ -653,6 +675,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
 
   for (StaticObject& o : asset.objects) {
     flatten_against_wall(&o);
+    shelf_board(&o);
   }
   compute_walls(asset, &asset.walls);
   return asset;
