@@ -150,5 +150,22 @@ TEST(SceneBuilder, AShelfsBoxBecomesTheBoardAtItsBottom) {
   EXPECT_EQ(asset.objects[1].box.half_extents, Vec3(0.08, 0.09, 0.4));
 }
 
+// A cabinet under a sink whose box reaches up into the basin stops at the basin's bottom,
+// so what lies in the basin shows; a cabinet beside it keeps its box.
+TEST(SceneBuilder, ACabinetUnderASinkStopsBelowItsBasin) {
+  Plan plan({});
+  plan.sources.metadata.push_back(furniture("Sink|-01.90|+00.97|-01.50|SinkBasin", "SinkBasin",
+                                            Vec3(-1.9, 0.75, -1.5), Vec3(0.2, 0.07, 0.35)));
+  plan.sources.metadata.push_back(furniture("Cabinet|-01.55|+00.50|-01.97", "Cabinet",
+                                            Vec3(-1.74, 0.12, -1.5), Vec3(0.22, 0.375, 0.47)));
+  plan.sources.metadata.push_back(furniture("Cabinet|-00.55|+00.50|-01.97", "Cabinet",
+                                            Vec3(-0.74, 0.12, -1.5), Vec3(0.22, 0.375, 0.47)));
+  const SceneAsset asset = build_scene_asset(plan.sources);
+  ASSERT_EQ(asset.objects.size(), 3u);
+  EXPECT_NEAR(asset.objects[1].box.max_y(), 0.75, 1e-9);
+  EXPECT_NEAR(asset.objects[1].box.min_y(), 0.12, 1e-9);
+  EXPECT_NEAR(asset.objects[2].box.max_y(), 0.87, 1e-9);
+}
+
 }  // namespace
 }  // namespace hlsm

@@ -3,10 +3,14 @@
 
 #include "hlsm/sim/shape_calibration.h"
 
+#include <filesystem>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "hlsm/core/paths.h"
+#include "hlsm/sim/scene_asset.h"
 #include "hlsm/sim/scene_library.h"
 
 #include "test_support.h"
@@ -104,6 +108,28 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   // Drop points per object type put what the expert left in a fridge where it shows.
   EXPECT_GT(calibration.at("typed_drop_points").get<int>(), 100);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Fridge").at("mean_bbox_iou").get<double>(), 0.3);
+  // Every drop point lies in its receptacle (samples a misleading bbox puts outside are
+  // left out).
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().rfind("FloorPlan", 0) != 0) {
+      continue;
+    }
+    const SceneAsset asset =
+        scene_asset_from_json(read_file(entry.path()), entry.path().filename().string());
+    for (const StaticObject& o : asset.objects) {
+      std::vector<Vec3> points;
+      if (o.drop_point) {
+        points.push_back(*o.drop_point);
+      }
+      for (const auto& [type, p] : o.drop_points_by_type) {
+        points.push_back(p);
+      }
+      for (const Vec3& p : points) {
+        EXPECT_TRUE(((p.cwiseAbs() - o.box.half_extents).array() <= 0.05 + 1e-9).all())
+            << asset.floor_plan << " " << o.object_id << ": " << p.transpose();
+      }
+    }
+  }
   // Slices lie in rows fitted to where the recorded bboxes show them.
   for (const char* type : {"Bread", "Potato", "Tomato"}) {
     const auto& fit = calibration.at("slice_rows").at(type);

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
+#include <string>
 
 #include "hlsm/core/error.h"
 #include "hlsm/core/object_id.h"
@@ -249,9 +251,14 @@ World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
   calibrate_surfaces(&world, movables);
   calibrate_seats(&world, movables);
   settle_on_supports(&world, movables);
+  // Only an object's first pickup tells where it starts: a later one names where the
+  // expert had put it (FloorPlan1's butter knife, taken from the sink, put in the fridge,
+  // taken again).
+  std::set<std::string> picked;
   for (const HighPddl& h : t.high_pddl) {
     const PlannerAction& p = h.planner_action;
-    if (p.action != "PickupObject" || !p.coordinate_receptacle_object || p.object_id.empty()) {
+    if (p.action != "PickupObject" || !p.coordinate_receptacle_object || p.object_id.empty() ||
+        !picked.insert(p.object_id).second) {
       continue;
     }
     const int object = world.find(p.object_id);

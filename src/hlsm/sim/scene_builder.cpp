@@ -312,6 +312,33 @@ void shelf_board(StaticObject* o) {
   b.half_extents.y() = kShelfBoard / 2.0;
 }
 
+// A cabinet or drawer under a sink stops below its basin: FloorPlan1's sink cabinet's box
+// reaches 0.12 m up into the basin, over what lies in it.
+void clear_basins(std::vector<StaticObject>* objects) {
+  for (const StaticObject& basin : *objects) {
+    if (basin.object_type != "SinkBasin" && basin.object_type != "BathtubBasin") {
+      continue;
+    }
+    const auto in = basin.box.bounds();
+    for (StaticObject& o : *objects) {
+      OrientedBox& b = o.box;
+      if ((o.object_type != "Cabinet" && o.object_type != "Drawer") ||
+          std::fabs(b.axes(1, 1)) < 0.99) {
+        continue;
+      }
+      const auto at = b.bounds();
+      const bool under = at[0].x() < in[1].x() && at[1].x() > in[0].x() && at[0].z() < in[1].z() &&
+                         at[1].z() > in[0].z();
+      const double top = at[1].y();
+      const double bottom = in[0].y();
+      if (under && top > bottom && top < in[1].y() && at[0].y() < bottom) {
+        b.center.y() = (at[0].y() + bottom) / 2.0;
+        b.half_extents.y() = (bottom - at[0].y()) / 2.0;
+      }
+    }
+  }
+}
+
 void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
   // Inside = navigable cells and every cell under an object of the room (counters hang
   // over cabinets, shelves over counters: the walls stand behind all of them);
@@ -677,6 +704,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     flatten_against_wall(&o);
     shelf_board(&o);
   }
+  clear_basins(&asset.objects);
   compute_walls(asset, &asset.walls);
   return asset;
 }

@@ -198,6 +198,7 @@ double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
 namespace {
 
 constexpr double kMinLocatedIou = 0.5;
+constexpr double kDropSampleSlack = 0.05;  // how far outside its receptacle a sample may lie
 
 // Slices turn in the hand and lie as they fall: their box does not tell their depth.
 bool is_slice(const std::string& id) {
@@ -293,7 +294,14 @@ std::optional<Vec3> drop_sample(const SimObject& object, const SimObject& recept
   if (!at) {
     return std::nullopt;
   }
-  return receptacle.box.to_local(*at - Vec3(0.0, object.box.center.y() - object.box.min_y(), 0.0));
+  // A location outside the receptacle is a bbox that misled (partly hidden by a shelf or
+  // the door's edge: FloorPlan1's lettuces came out 0.4 m to the fridge's side).
+  const Vec3 local =
+      receptacle.box.to_local(*at - Vec3(0.0, object.box.center.y() - object.box.min_y(), 0.0));
+  if (((local.cwiseAbs() - receptacle.box.half_extents).array() > kDropSampleSlack).any()) {
+    return std::nullopt;
+  }
+  return local;
 }
 
 struct UntouchedSample {
