@@ -167,5 +167,22 @@ TEST(SceneBuilder, ACabinetUnderASinkStopsBelowItsBasin) {
   EXPECT_NEAR(asset.objects[2].box.max_y(), 0.87, 1e-9);
 }
 
+// A loft bed's box over the desk standing under it starts above the desk; a bed with
+// nothing under it keeps its box.
+TEST(SceneBuilder, ALoftBedStartsAboveTheFurnitureUnderIt) {
+  Plan plan({});
+  plan.sources.metadata.push_back(
+      furniture("Bed|-00.88|+01.65|+02.17", "Bed", Vec3(-0.88, 0.0, 2.08), Vec3(0.6, 0.98, 1.2)));
+  plan.sources.metadata.push_back(
+      furniture("Desk|-00.80|+00.00|+01.60", "Desk", Vec3(-0.8, 0.0, 1.6), Vec3(0.3, 0.51, 0.5)));
+  plan.sources.metadata.push_back(
+      furniture("Bed|+01.50|+00.00|-00.90", "Bed", Vec3(1.5, 0.0, -0.9), Vec3(0.9, 0.3, 1.0)));
+  const SceneAsset asset = build_scene_asset(plan.sources);
+  ASSERT_EQ(asset.objects.size(), 3u);
+  EXPECT_NEAR(asset.objects[0].box.min_y(), 1.02, 1e-9);
+  EXPECT_NEAR(asset.objects[0].box.max_y(), 1.96, 1e-9);
+  EXPECT_NEAR(asset.objects[2].box.min_y(), 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace hlsm

@@ -339,6 +339,38 @@ void clear_basins(std::vector<StaticObject>* objects) {
   }
 }
 
+// A loft bed's box reaches down to the floor over the desk and dresser standing under it
+// (FloorPlan318), and hid them and what stands on them. A bed box with furniture standing
+// under it (centred in its footprint, from the floor up to kLoftClearance below the bed's
+// top) starts above the tallest of them.
+constexpr double kLoftClearance = 0.3;
+
+void raise_lofts(std::vector<StaticObject>* objects) {
+  for (StaticObject& bed : *objects) {
+    OrientedBox& b = bed.box;
+    if (bed.object_type != "Bed" || std::fabs(b.axes(1, 1)) < 0.99) {
+      continue;
+    }
+    const auto at = b.bounds();
+    double floor = at[0].y();
+    for (const StaticObject& o : *objects) {
+      if (&o == &bed || o.object_type == "Floor" || o.object_type == "Bed") {
+        continue;
+      }
+      const auto under = o.box.bounds();
+      const Vec3 local = b.to_local(o.box.center);
+      if (std::fabs(local.x()) < b.half_extents.x() && std::fabs(local.z()) < b.half_extents.z() &&
+          under[0].y() < at[0].y() + kLoftClearance && under[1].y() < at[1].y() - kLoftClearance) {
+        floor = std::max(floor, under[1].y());
+      }
+    }
+    if (floor > at[0].y()) {
+      b.center.y() = (floor + at[1].y()) / 2.0;
+      b.half_extents.y() = (at[1].y() - floor) / 2.0;
+    }
+  }
+}
+
 void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
   // Inside = navigable cells and every cell under an object of the room (counters hang
   // over cabinets, shelves over counters: the walls stand behind all of them);
@@ -705,6 +737,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     shelf_board(&o);
   }
   clear_basins(&asset.objects);
+  raise_lofts(&asset.objects);
   compute_walls(asset, &asset.walls);
   return asset;
 }
