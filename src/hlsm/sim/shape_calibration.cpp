@@ -45,14 +45,18 @@ struct CentreRay {
   Vec3 eye;
   Vec3 ray;
 };
+CentreRay ray_through(const AgentState& agent, double u, double v) {
+  const Mat3 axes = agent.camera_axes();  // right, up, forward
+  return CentreRay{agent.camera_position(), axes.col(0) * (u - 150.0) / focal() -
+                                                axes.col(1) * (v - 150.0) / focal() + axes.col(2)};
+}
+
 std::optional<CentreRay> centre_ray(const AgentState& agent, const AlfredBbox& b) {
   if (b[0] <= 0 || b[1] <= 1 || b[2] >= kFrameWidth - 1 || b[3] >= kFrameHeight) {
     return std::nullopt;
   }
   const auto [u, v] = bbox_centre(b);
-  const Mat3 axes = agent.camera_axes();  // right, up, forward
-  return CentreRay{agent.camera_position(), axes.col(0) * (u - 150.0) / focal() -
-                                                axes.col(1) * (v - 150.0) / focal() + axes.col(2)};
+  return ray_through(agent, u, v);
 }
 
 // Copies of the scenes, each changed by `change`, and a view of them by floor plan (the
@@ -210,37 +214,73 @@ bool is_round(const std::string& type) {
   return type == "Apple" || type == "Tomato" || type == "Egg" || type == "Potato";
 }
 
-// Where an object of box `box` is, in the world, from its bbox in the agent's camera: the
-// bbox centre's ray, at the depth its apparent size gives. Nullopt at the image's border.
+// Where a round object of box `box` is, in the world, from its bbox in the agent's camera:
+// the ray through its centre, at the depth its apparent size gives. Nullopt where the
+// image's side borders, or both its top and bottom, cut the bbox.
 std::optional<Vec3> located_from_bbox(const OrientedBox& box, const AgentState& agent,
                                       const AlfredBbox& b) {
-  const auto r = centre_ray(agent, b);
-  if (!r) {
+  // A round object as wide as it is tall: where the image's top or bottom border cuts its
+  // bbox (a fridge's top shelf), its width still gives its size and its other edge where
+  // its centre is.
+  const bool cut_left = b[0] <= 0;
+  const bool cut_right = b[2] >= kFrameWidth - 1;
+  const bool cut_top = b[1] <= 1;
+  const bool cut_bottom = b[3] >= kFrameHeight;
+  if (cut_left || cut_right || (cut_top && cut_bottom)) {
     return std::nullopt;
   }
-  const double pixels = std::max(b[2] - b[0] + 1, b[3] - b[1] + 1);
-  const double depth = focal() * 2.0 * box.half_extents.maxCoeff() / pixels;
-  return r->eye + depth * r->ray;
+  const double pixels = b[2] - b[0] + 1;
+  auto [u, v] = bbox_centre(b);
+  if (cut_top) {
+    v = b[3] - pixels / 2.0;
+  } else if (cut_bottom) {
+    v = b[1] - 1 + pixels / 2.0;
+  }
+  const CentreRay r = ray_through(agent, u, v);
+  const double size = cut_top || cut_bottom ? pixels : std::max(pixels, b[3] - b[1] + 1.0);
+  const double depth = focal() * 2.0 * box.half_extents.maxCoeff() / size;
+  return r.eye + depth * r.ray;
 }
 
 // Where along the bbox centre's ray the box, moved there, projects most like the bbox
-// (its extents decide the depth); nullopt at the image's border or where no depth gives a
-// bbox IoU of kMinLocatedIou.
+// (its extents decide the depth); nullopt where no depth gives a bbox IoU of
+// kMinLocatedIou. Where one border of the image cuts the bbox (its centre is not the
+// object's), the rays through the bbox's middle line up to kMaxCutOff pixels beyond that
+// border are tried, against the projection clipped as the bbox is; where two do, nullopt.
+constexpr double kMaxCutOff = 150.0;
+constexpr double kCutStep = 2.0;
+
 std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentState& agent,
                                           const AlfredBbox& b) {
-  const auto r = centre_ray(agent, b);
-  if (!r) {
+  const bool cut[4] = {b[0] <= 0, b[1] <= 1, b[2] >= kFrameWidth - 1, b[3] >= kFrameHeight};
+  if (cut[0] + cut[1] + cut[2] + cut[3] > 1) {
     return std::nullopt;
+  }
+  const auto [u, v] = bbox_centre(b);
+  std::vector<std::array<double, 2>> centres = {{u, v}};
+  if (cut[0] || cut[2]) {
+    const double edge = cut[0] ? b[2] + 1.0 : b[0];
+    for (double c = edge - kMaxCutOff; c <= edge + kMaxCutOff; c += kCutStep) {
+      centres.push_back({c, v});
+    }
+  } else if (cut[1] || cut[3]) {
+    const double edge = cut[1] ? b[3] : b[1] - 1.0;
+    for (double c = edge - kMaxCutOff; c <= edge + kMaxCutOff; c += kCutStep) {
+      centres.push_back({u, c});
+    }
   }
   double best = kMinLocatedIou;
   std::optional<Vec3> at;
-  for (double depth = 0.3; depth <= 2.5; depth += 0.01) {
-    OrientedBox moved = box;
-    moved.center = r->eye + depth * r->ray;
-    const double iou = projected_bbox_iou(moved, agent, b);
-    if (iou > best) {
-      best = iou;
-      at = moved.center;
+  for (const auto& [cu, cv] : centres) {
+    const CentreRay r = ray_through(agent, cu, cv);
+    for (double depth = 0.3; depth <= 2.5; depth += 0.01) {
+      OrientedBox moved = box;
+      moved.center = r.eye + depth * r.ray;
+      const double iou = projected_bbox_iou(moved, agent, b);
+      if (iou > best) {
+        best = iou;
+        at = moved.center;
+      }
     }
   }
   return at;
