@@ -34,6 +34,8 @@ SceneAsset full_asset() {
   a.objects[4].flags.pickupable = true;
   a.objects[2].drop_point = Vec3(0.01, -0.7, 1.0 / 3.0);
   a.objects[2].drop_points_by_type = {{"Apple", Vec3(-0.1, -0.7, 0.2)}, {"Mug", Vec3(0, 0, 0)}};
+  a.objects[0].surface_drops = {{0.25, -1.5, 90, 45, "Apple", Vec3(0.1, 0.0, -1.0 / 3.0)},
+                                {-0.5, 0.75, 270, 30, "", Vec3(-0.2, 0.0, 0.05)}};
   MovableReference& m = a.movables[0];
   m.local_axes = yaw_rotation(-45.0);
   m.is_open = true;
@@ -86,6 +88,17 @@ TEST(SceneAsset, JsonRoundTripIsExact) {
     EXPECT_EQ(y.front, x.front) << x.object_id;
     EXPECT_EQ(y.drop_point, x.drop_point) << x.object_id;
     EXPECT_EQ(y.drop_points_by_type, x.drop_points_by_type) << x.object_id;
+    ASSERT_EQ(y.surface_drops.size(), x.surface_drops.size()) << x.object_id;
+    for (std::size_t k = 0; k < x.surface_drops.size(); ++k) {
+      const SurfaceDrop& p = x.surface_drops[k];
+      const SurfaceDrop& q = y.surface_drops[k];
+      EXPECT_EQ(q.x, p.x);
+      EXPECT_EQ(q.z, p.z);
+      EXPECT_EQ(q.rotation, p.rotation);
+      EXPECT_EQ(q.horizon, p.horizon);
+      EXPECT_EQ(q.object_type, p.object_type);
+      EXPECT_EQ(q.point, p.point);
+    }
   }
   ASSERT_EQ(b.movables.size(), a.movables.size());
   for (std::size_t i = 0; i < a.movables.size(); ++i) {
@@ -220,6 +233,16 @@ TEST(SceneAsset, MistypedFieldsThrowNamingTheField) {
     json j = full;
     j["objects"][2]["drop_points_by_type"]["Apple"] = json::array({1, 2});
     data_error(j.dump(), "objects[2].drop_points_by_type.Apple");
+  }
+  {
+    json j = full;
+    j["objects"][0]["surface_drops"][1]["rotation"] = 90.5;
+    data_error(j.dump(), "objects[0].surface_drops[1].rotation");
+  }
+  {
+    json j = full;
+    j["objects"][0].erase("surface_drops");
+    data_error(j.dump(), "objects[0].surface_drops");
   }
   {
     json j = full;

@@ -107,6 +107,8 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Microwave").at("samples").get<int>(), 100);
   // Drop points per object type put what the expert left in a fridge where it shows.
   EXPECT_GT(calibration.at("typed_drop_points").get<int>(), 100);
+  // and per pose on surfaces.
+  EXPECT_GT(calibration.at("surface_drops").get<int>(), 20);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Fridge").at("mean_bbox_iou").get<double>(), 0.4);
   // Every drop point lies in its receptacle (samples a misleading bbox puts outside are
   // left out).

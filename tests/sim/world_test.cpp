@@ -398,6 +398,38 @@ TEST(WorldDropPoint, AnObjectTypesOwnDropPointWinsForThatType) {
   EXPECT_NEAR(plate.z(), -0.04, 1e-9);
 }
 
+// Where the knife comes to rest on the counter (its centre, in the counter's box frame)
+// when the counter's calibration is `drops` and the agent stands at the origin facing it.
+Vec3 rest_on_counter(const std::vector<SurfaceDrop>& drops) {
+  SceneAsset asset = hlsm::testing::kitchen_asset();
+  asset.objects[0].surface_drops = drops;
+  World world(asset);
+  hlsm::testing::add_kitchen_movables(&world);
+  EXPECT_TRUE(world.step(Action::with_object(ActionType::kPickupObject, kKnife)).success);
+  EXPECT_TRUE(world.step(Action::with_object(ActionType::kPutObject, kCounter)).success);
+  return world.objects()[world.find(kCounter)].box.to_local(
+      world.objects()[world.find(kKnife)].box.center);
+}
+
+// On a surface, the point calibrated for the pose the agent puts from and the object's
+// type wins, then the pose's for any type; another pose or type leaves the rule's point.
+TEST(WorldDropPoint, ASurfacesDropPointForThePoseAndTypeDecidesWhereThingsLand) {
+  const Vec3 rule = rest_on_counter({});
+  const SurfaceDrop knife{0.0, 0.0, 0, 30, "Knife", Vec3(0.3, 0.0, 0.1)};
+  const SurfaceDrop any{0.0, 0.0, 0, 30, "", Vec3(-0.2, 0.0, -0.1)};
+  const Vec3 typed = rest_on_counter({any, knife});
+  EXPECT_NEAR(typed.x(), 0.3, 1e-9);
+  EXPECT_NEAR(typed.z(), 0.1, 1e-9);
+  const Vec3 untyped = rest_on_counter({any});
+  EXPECT_NEAR(untyped.x(), -0.2, 1e-9);
+  EXPECT_NEAR(untyped.z(), -0.1, 1e-9);
+  const SurfaceDrop elsewhere{0.25, 0.0, 0, 30, "Knife", Vec3(0.3, 0.0, 0.1)};
+  const SurfaceDrop looking_down{0.0, 0.0, 0, 45, "Knife", Vec3(0.3, 0.0, 0.1)};
+  const SurfaceDrop apple{0.0, 0.0, 0, 30, "Apple", Vec3(0.3, 0.0, 0.1)};
+  EXPECT_TRUE(rest_on_counter({elsewhere, looking_down, apple}).isApprox(rule, 1e-12));
+  EXPECT_GT(std::abs(rule.x() - 0.3), 0.05);
+}
+
 TEST(WorldCamera, InViewIsStrictlyInsideTheImage) {
   const SceneAsset empty;
   World world(empty);

@@ -45,6 +45,19 @@ json typed_points_json(const std::map<std::string, Vec3>& points) {
   return out;
 }
 
+json surface_drops_json(const std::vector<SurfaceDrop>& drops) {
+  json out = json::array();
+  for (const SurfaceDrop& d : drops) {
+    out.push_back({{"x", d.x},
+                   {"z", d.z},
+                   {"rotation", d.rotation},
+                   {"horizon", d.horizon},
+                   {"object_type", d.object_type},
+                   {"point", vec(d.point)}});
+  }
+  return out;
+}
+
 json box_json(const OrientedBox& b) {
   return {{"center", vec(b.center)}, {"axes", mat(b.axes)}, {"half_extents", vec(b.half_extents)}};
 }
@@ -214,7 +227,8 @@ std::string scene_asset_to_json(const SceneAsset& asset) {
                        {"front", vec(o.front)},
                        {"hinge", vec(o.hinge)},
                        {"drop_point", o.drop_point ? vec(*o.drop_point) : json(nullptr)},
-                       {"drop_points_by_type", typed_points_json(o.drop_points_by_type)}});
+                       {"drop_points_by_type", typed_points_json(o.drop_points_by_type)},
+                       {"surface_drops", surface_drops_json(o.surface_drops)}});
   }
   json movables = json::array();
   for (const MovableReference& m : asset.movables) {
@@ -316,6 +330,18 @@ SceneAsset scene_asset_from_json(const std::string& text, const std::string& nam
       o.drop_point = r.vec3(j, "drop_point", p);
     }
     o.drop_points_by_type = r.typed_points(j, "drop_points_by_type", p);
+    const json& drops = r.array(j, "surface_drops", p);
+    for (std::size_t k = 0; k < drops.size(); ++k) {
+      const std::string q = p + ".surface_drops[" + std::to_string(k) + "]";
+      SurfaceDrop d;
+      d.x = r.number(drops[k], "x", q);
+      d.z = r.number(drops[k], "z", q);
+      d.rotation = r.integer(drops[k], "rotation", q);
+      d.horizon = r.integer(drops[k], "horizon", q);
+      d.object_type = r.string(drops[k], "object_type", q);
+      d.point = r.vec3(drops[k], "point", q);
+      o.surface_drops.push_back(std::move(d));
+    }
     asset.objects.push_back(std::move(o));
   }
   const json& movables = r.array(root, "movables", "");

@@ -38,6 +38,20 @@ struct ObjectFlags {
 enum class IdMatch { kExact, kNearest, kUnreferenced, kSynthesized, kRenamed };
 std::string_view id_match_name(IdMatch match);
 
+// Where the recorded bboxes show an object of `object_type` that the expert put on a
+// surface from the pose (x, z, rotation, horizon) came to rest: its centre's horizontal
+// position in the surface box's frame (`point`'s y unused). On a surface, where AI2-THOR
+// puts an object depends on where the agent stands, and from the same pose the same type
+// lands at the same point.
+struct SurfaceDrop {
+  double x = 0.0;
+  double z = 0.0;
+  int rotation = 0;
+  int horizon = 0;
+  std::string object_type;
+  Vec3 point = Vec3::Zero();
+};
+
 // An object that stays where the scene puts it: receptacles, appliances, furniture.
 struct StaticObject {
   std::string object_id;  // ALFRED's id where ALFRED refers to it, else the metadata's
@@ -60,6 +74,8 @@ struct StaticObject {
   // The same for the object types that come to rest elsewhere (AI2-THOR tries its spawn
   // points in a fixed order, so where an object lands depends on its shape).
   std::map<std::string, Vec3> drop_points_by_type;
+  // For surfaces, where objects put from a given pose come to rest (see SurfaceDrop).
+  std::vector<SurfaceDrop> surface_drops;
 };
 
 // How a sliceable object's slices lie: the k-th (from 1) is centred at (first + (k - 1) *
@@ -94,7 +110,7 @@ struct WallSegment {
 };
 
 struct SceneAsset {
-  static constexpr int kFormatVersion = 4;
+  static constexpr int kFormatVersion = 5;
 
   std::string floor_plan;
   int scene_num = 0;

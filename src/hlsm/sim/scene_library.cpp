@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 38;
+constexpr int kBuilderVersion = 40;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -157,6 +157,8 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
         if (const auto p = d->second.find(o.object_id); p != d->second.end()) {
           o.drop_point = p->second.any;
           o.drop_points_by_type = p->second.by_type;
+          o.surface_drops = p->second.on_surface;
+          calibration.surface_drops += static_cast<int>(o.surface_drops.size());
           calibration.drop_points += o.drop_point ? 1 : 0;
           calibration.typed_drop_points += static_cast<int>(o.drop_points_by_type.size());
         }

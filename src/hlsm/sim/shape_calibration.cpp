@@ -5,6 +5,8 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <string>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 #include "hlsm/sim/episode_setup.h"
 #include "hlsm/sim/expert_replay.h"
 #include "hlsm/sim/mesh.h"
+#include "hlsm/sim/receptacle_rules.h"
 
 namespace hlsm {
 
@@ -134,6 +137,7 @@ std::string ShapeCalibration::to_json() const {
                           {"placed_bbox_iou", fits(held_out_placed)}}},
                         {"drop_points", drop_points},
                         {"typed_drop_points", typed_drop_points},
+                        {"surface_drops", surface_drops},
                         {"slice_rows", slice_rows.empty() ? nlohmann::json::object()
                                                           : nlohmann::json::parse(slice_rows)},
                         {"min_samples", kMinCalibrationSamples},
@@ -358,7 +362,15 @@ struct BboxSamples {
   // Where what the expert put in a static container or basin (drawers aside, they move)
   // lies, by floor plan, receptacle id and object type (drop_sample).
   std::map<std::string, std::map<std::string, std::map<std::string, std::vector<Vec3>>>> drops;
+  // Where what the expert put on a static surface lies (the centre, in the surface's frame),
+  // by floor plan, surface id, and the pose it was put from and its type.
+  using PoseKey = std::tuple<long long, long long, int, int, std::string>;  // cm, cm, deg, deg
+  std::map<std::string, std::map<std::string, std::map<PoseKey, std::vector<Vec3>>>> on_surface;
 };
+
+BboxSamples::PoseKey pose_key(const AgentState& a, const std::string& type) {
+  return {std::llround(a.x * 100.0), std::llround(a.z * 100.0), a.rotation, a.horizon, type};
+}
 
 // The bbox IoU of every interaction with a movable object nobody touched before, and with
 // an object the expert put somewhere, the first time it comes back to it; and the drop
@@ -380,6 +392,7 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
     }
     std::set<std::string> touched;
     std::map<int, std::pair<Vec3, int>> put;  // object -> {where it was put, receptacle}
+    std::map<int, AgentState> put_from;       // object -> the agent when it was put
     for (const LowAction& low : t->low_actions) {
       const Action action = expert_action(low);
       const int index = world.find(action.object_id);
@@ -400,6 +413,14 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
           if (iou >= 0.0 && unmoved) {
             out.placed[r.type].push_back(iou);
           }
+          if (unmoved && r.is_static && !places_inside(r.type) && !is_specific_receptacle(r.type)) {
+            if (const auto at =
+                    on_plane_from_bbox(o.box.center.y(), world.agent(), low.interaction->bbox)) {
+              auto& by_pose = out.on_surface[t->scene.floor_plan][r.id];
+              by_pose[pose_key(put_from[index], o.type)].push_back(r.box.to_local(*at));
+              by_pose[pose_key(put_from[index], "")].push_back(r.box.to_local(*at));
+            }
+          }
           if (unmoved && r.is_static && r.type != "Drawer" && places_inside(r.type)) {
             if (const auto d = drop_sample(o, r, world.agent(), low.interaction->bbox)) {
               out.drops[t->scene.floor_plan][r.id][o.type].push_back(*d);
@@ -418,6 +439,7 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
       }
       if (action.type == ActionType::kPutObject && r.success && held >= 0 && index >= 0) {
         put[held] = {world.objects()[held].box.center, index};
+        put_from[held] = world.agent();
       }
     }
   }
@@ -439,8 +461,26 @@ BboxFit mean_of(const std::vector<double>& values) {
 std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
     const std::map<std::string, const SceneAsset*>& assets,
     const std::vector<const Trajectory*>& trajectories) {
-  const auto samples = bbox_samples(assets, trajectories).drops;
+  const BboxSamples all_samples = bbox_samples(assets, trajectories);
+  const auto& samples = all_samples.drops;
   std::map<std::string, std::map<std::string, DropPoints>> out;
+  for (const auto& [plan, surfaces] : all_samples.on_surface) {
+    for (const auto& [id, by_pose] : surfaces) {
+      for (const auto& [key, points] : by_pose) {
+        if (static_cast<int>(points.size()) < kMinTypeDropSamples) {
+          continue;
+        }
+        SurfaceDrop d;
+        d.x = static_cast<double>(std::get<0>(key)) / 100.0;
+        d.z = static_cast<double>(std::get<1>(key)) / 100.0;
+        d.rotation = std::get<2>(key);
+        d.horizon = std::get<3>(key);
+        d.object_type = std::get<4>(key);
+        d.point = median_point(points);
+        out[plan][id].on_surface.push_back(std::move(d));
+      }
+    }
+  }
   for (const auto& [plan, receptacles] : samples) {
     for (const auto& [id, by_type] : receptacles) {
       std::vector<Vec3> all;
@@ -455,7 +495,8 @@ std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
         drops.any = median_point(all);
       }
       if (drops.any || !drops.by_type.empty()) {
-        out[plan][id] = drops;
+        out[plan][id].any = drops.any;
+        out[plan][id].by_type = drops.by_type;
       }
     }
   }

@@ -51,6 +51,7 @@ struct ShapeCalibration {
   std::map<std::string, BboxFit> held_out_placed;
   int drop_points = 0;        // receptacles given a drop point
   int typed_drop_points = 0;  // drop points for an object type
+  int surface_drops = 0;      // drop points on surfaces, for a pose and an object type
   std::string slice_rows;     // slice_fits_json of the slice row fit
 
   // Quarter turns, and moves, per type: only those that change something.
@@ -100,9 +101,13 @@ void measure_bbox_fidelity(const std::map<std::string, const SceneAsset*>& asset
 // the same receptacle, the same type at the same point). Drawers (which move) get none.
 inline constexpr int kMinDropSamples = 5;
 inline constexpr int kMinTypeDropSamples = 2;
+// On surfaces, drop points per agent pose and object type (SurfaceDrop) where the pose and
+// type have kMinTypeDropSamples: the ray through the bbox's centre meets the height the
+// object was put at.
 struct DropPoints {
   std::optional<Vec3> any;
   std::map<std::string, Vec3> by_type;
+  std::vector<SurfaceDrop> on_surface;
 };
 std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
     const std::map<std::string, const SceneAsset*>& assets,

@@ -42,6 +42,7 @@ enum class Placement { kOn, kIn, kBowl };
 constexpr double kMicrowaveFloor = 0.10;   // above the bottom of a Microwave's box
 constexpr double kShelfBelowAgent = 0.18;  // a fridge shelf under the agent's y
 constexpr double kMinSlice = 0.005;        // half the thickness of the thinnest slice
+constexpr double kSamePose = 0.01;         // metres: agent positions this close are one pose
 
 Placement placement_of(std::string_view type) {
   if (type == "SinkBasin" || type == "BathtubBasin" || type == "Pot" || type == "Pan" ||
@@ -122,6 +123,7 @@ World::World(const SceneAsset& asset) {
     o.hinge = s.hinge;
     o.drop_point = s.drop_point;
     o.drop_points_by_type = s.drop_points_by_type;
+    o.surface_drops = s.surface_drops;
     add_object(std::move(o));
   }
   for (const auto& c : asset.navigable) {
@@ -482,6 +484,24 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
   const std::optional<Vec3> drop = typed != into.drop_points_by_type.end()
                                        ? std::optional<Vec3>(typed->second)
                                        : into.drop_point;
+  // On a surface, where the recorded bboxes show this type come to rest when put from
+  // where the agent stands.
+  if (mode == Placement::kOn) {
+    const SurfaceDrop* best = nullptr;
+    for (const SurfaceDrop& d : into.surface_drops) {
+      const bool typed = d.object_type == objects_[object].type;
+      if ((typed || (d.object_type.empty() && best == nullptr)) && d.rotation == agent_.rotation &&
+          d.horizon == agent_.horizon && std::abs(d.x - agent_.x) < kSamePose &&
+          std::abs(d.z - agent_.z) < kSamePose) {
+        best = &d;
+      }
+    }
+    if (best != nullptr) {
+      for (int k : {0, 2}) {
+        local[k] = std::clamp(best->point[k], -room[k], room[k]);
+      }
+    }
+  }
   if (drop && mode != Placement::kOn) {
     for (int k : {0, 2}) {
       local[k] = std::clamp((*drop)[k], -room[k], room[k]);
