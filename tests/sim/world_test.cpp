@@ -508,6 +508,21 @@ TEST_F(WorldTest, PutIntoTheSinkBasinRestsOnItsBottom) {
   EXPECT_NEAR(object(kApple).box.min_y(), object(kSinkBasin).box.min_y(), 1e-9);
 }
 
+// The sink basin is 0.6 m wide and 0.5 m deep: a 0.56 m knife held pointing into it is
+// turned a quarter to lie across it; one held across it stays as it is.
+TEST_F(WorldTest, WhatDoesNotFitABasinLengthwiseIsTurnedAQuarter) {
+  world_.mutable_object(index(kKnife)).box.half_extents = Vec3(0.02, 0.01, 0.28);
+  EXPECT_OK(act(ActionType::kPickupObject, kKnife));
+  face(180);
+  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  const OrientedBox& turned = object(kKnife).box;
+  EXPECT_NEAR(std::abs(turned.axes.col(2).x()), 1.0, 1e-9) << turned.axes;
+
+  EXPECT_OK(act(ActionType::kPickupObject, kKnife));
+  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  EXPECT_NEAR(std::abs(object(kKnife).box.axes.col(2).x()), 1.0, 1e-9);
+}
+
 TEST_F(WorldTest, PutIntoAContainerSmallerThanTheObjectFails) {
   const std::string id = thor_id("Box", 0.0, 1.2, 0.9);
   const int box = world_.add_object(

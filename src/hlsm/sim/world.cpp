@@ -553,6 +553,17 @@ StepResult World::put(int receptacle) {
   if (!receptacle_accepts(r.type, h.type)) {
     return StepResult::fail(FailureReason::kNotAccepted, r.id + " does not accept " + h.type);
   }
+  // AI2-THOR turns what does not fit a container or basin lengthwise a quarter about the
+  // vertical where that makes it fit (a ladle put crosswise into a narrow sink).
+  if (places_inside(r.type)) {
+    const Vec3 half = (r.box.axes.transpose() * h.box.axes).cwiseAbs() * h.box.half_extents;
+    const Vec3& room = r.box.half_extents;
+    const bool fits = half.x() <= room.x() && half.z() <= room.z();
+    const bool fits_turned = half.z() <= room.x() && half.x() <= room.z();
+    if (!fits && fits_turned) {
+      turn_held(90.0);
+    }
+  }
   const auto where = placement(held_, receptacle);
   if (!where) {
     return StepResult::fail(FailureReason::kDoesNotFit,
