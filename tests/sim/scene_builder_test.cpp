@@ -162,7 +162,7 @@ TEST(SceneBuilder, ACabinetUnderASinkStopsBelowItsBasin) {
                                             Vec3(-0.74, 0.12, -1.5), Vec3(0.22, 0.375, 0.47)));
   const SceneAsset asset = build_scene_asset(plan.sources);
   ASSERT_EQ(asset.objects.size(), 3u);
-  EXPECT_NEAR(asset.objects[1].box.max_y(), 0.75, 1e-9);
+  EXPECT_NEAR(asset.objects[1].box.max_y(), 0.74, 1e-9);
   EXPECT_NEAR(asset.objects[1].box.min_y(), 0.12, 1e-9);
   EXPECT_NEAR(asset.objects[2].box.max_y(), 0.87, 1e-9);
 }

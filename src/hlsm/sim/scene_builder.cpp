@@ -314,6 +314,8 @@ void shelf_board(StaticObject* o) {
 
 // A cabinet or drawer under a sink stops below its basin: FloorPlan1's sink cabinet's box
 // reaches 0.12 m up into the basin, over what lies in it.
+constexpr double kBelowBasin = 0.01;  // so the two faces do not fight over the pixels
+
 void clear_basins(std::vector<StaticObject>* objects) {
   for (const StaticObject& basin : *objects) {
     if (basin.object_type != "SinkBasin" && basin.object_type != "BathtubBasin") {
@@ -330,7 +332,7 @@ void clear_basins(std::vector<StaticObject>* objects) {
       const bool under = at[0].x() < in[1].x() && at[1].x() > in[0].x() && at[0].z() < in[1].z() &&
                          at[1].z() > in[0].z();
       const double top = at[1].y();
-      const double bottom = in[0].y();
+      const double bottom = in[0].y() - kBelowBasin;
       if (under && top > bottom && top < in[1].y() && at[0].y() < bottom) {
         b.center.y() = (at[0].y() + bottom) / 2.0;
         b.half_extents.y() = (bottom - at[0].y()) / 2.0;
