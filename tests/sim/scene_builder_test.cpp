@@ -184,5 +184,35 @@ TEST(SceneBuilder, ALoftBedStartsAboveTheFurnitureUnderIt) {
   EXPECT_NEAR(asset.objects[2].box.min_y(), 0.0, 1e-9);
 }
 
+// A basin box reaching far past its bathtub's (FloorPlan419's runs from the world's origin)
+// is cut to the bathtub's; a sink basin a little over its sink's keeps its box.
+TEST(SceneBuilder, ABasinBoxFarPastItsBathtubIsCutToIt) {
+  Plan plan({});
+  plan.sources.metadata.push_back(furniture("Bathtub|-00.98|-00.72|-02.93", "Bathtub",
+                                            Vec3(-1.2, -0.17, -2.98), Vec3(1.22, 0.32, 0.5)));
+  MetadataObject basin = furniture("Bathtub|-00.98|-00.72|-02.93|BathtubBasin", "BathtubBasin",
+                                   Vec3(-1.23, 0.05, -2.99), Vec3(1.08, 0.2, 1.6));
+  basin.box.center = Vec3(-1.08, 0.2, -1.6);
+  plan.sources.metadata.push_back(basin);
+  plan.sources.metadata.push_back(
+      furniture("Sink|+00.50|+00.90|+01.00", "Sink", Vec3(0.5, 0.0, 1.0), Vec3(0.3, 0.45, 0.2)));
+  plan.sources.metadata.push_back(furniture("Sink|+00.50|+00.90|+01.00|SinkBasin", "SinkBasin",
+                                            Vec3(0.5, 0.75, 0.9), Vec3(0.25, 0.07, 0.2)));
+  const SceneAsset asset = build_scene_asset(plan.sources);
+  const auto find = [&](const std::string& id) {
+    const auto it = std::find_if(asset.objects.begin(), asset.objects.end(),
+                                 [&](const StaticObject& o) { return o.object_id == id; });
+    EXPECT_NE(it, asset.objects.end()) << id;
+    return it->box.bounds();
+  };
+  const auto tub = find("Bathtub|-00.98|-00.72|-02.93|BathtubBasin");
+  EXPECT_NEAR(tub[0].z(), -3.2, 1e-9);
+  EXPECT_NEAR(tub[1].z(), -2.48, 1e-9);
+  EXPECT_NEAR(tub[0].x(), -2.16, 1e-9);
+  EXPECT_NEAR(tub[1].x(), 0.0, 1e-9);
+  const auto sink = find("Sink|+00.50|+00.90|+01.00|SinkBasin");
+  EXPECT_NEAR(sink[0].z(), 0.7, 1e-9);
+}
+
 }  // namespace
 }  // namespace hlsm

@@ -314,6 +314,38 @@ void shelf_board(StaticObject* o) {
 
 // A cabinet or drawer under a sink stops below its basin: FloorPlan1's sink cabinet's box
 // reaches 0.12 m up into the basin, over what lies in it.
+// FloorPlan419's bathtub basin has a metadata box from the world's origin to the far
+// corner of the room (3.2 m long, over the toilet and the garbage can). A basin box that
+// reaches more than kMaxBasinOverhang past its sink's or bathtub's is cut to that box.
+constexpr double kMaxBasinOverhang = 0.5;
+
+void clip_basins(std::vector<StaticObject>* objects) {
+  for (StaticObject& basin : *objects) {
+    if ((basin.object_type != "SinkBasin" && basin.object_type != "BathtubBasin") ||
+        !basin.box.axes.isIdentity(1e-9)) {
+      continue;
+    }
+    const std::string parent_id = basin.object_id.substr(0, basin.object_id.rfind('|'));
+    const auto parent = std::find_if(objects->begin(), objects->end(), [&](const StaticObject& o) {
+      return o.object_id == parent_id;
+    });
+    if (parent == objects->end()) {
+      continue;
+    }
+    const auto in = basin.box.bounds();
+    const auto out = parent->box.bounds();
+    double overhang = 0.0;
+    for (int k : {0, 2}) {
+      overhang = std::max({overhang, out[0][k] - in[0][k], in[1][k] - out[1][k]});
+    }
+    if (overhang > kMaxBasinOverhang) {
+      const Vec3 lo = in[0].cwiseMax(out[0]);
+      const Vec3 hi = in[1].cwiseMin(out[1]);
+      basin.box = OrientedBox::axis_aligned((lo + hi) / 2.0, (hi - lo) / 2.0);
+    }
+  }
+}
+
 constexpr double kBelowBasin = 0.01;  // so the two faces do not fight over the pixels
 
 void clear_basins(std::vector<StaticObject>* objects) {
@@ -738,6 +770,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     flatten_against_wall(&o);
     shelf_board(&o);
   }
+  clip_basins(&asset.objects);
   clear_basins(&asset.objects);
   raise_lofts(&asset.objects);
   compute_walls(asset, &asset.walls);
