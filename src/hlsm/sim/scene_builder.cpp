@@ -312,8 +312,6 @@ void shelf_board(StaticObject* o) {
   b.half_extents.y() = kShelfBoard / 2.0;
 }
 
-// A cabinet or drawer under a sink stops below its basin: FloorPlan1's sink cabinet's box
-// reaches 0.12 m up into the basin, over what lies in it.
 // FloorPlan419's bathtub basin has a metadata box from the world's origin to the far
 // corner of the room (3.2 m long, over the toilet and the garbage can). A basin box that
 // reaches more than kMaxBasinOverhang past its sink's or bathtub's is cut to that box.
@@ -346,7 +344,10 @@ void clip_basins(std::vector<StaticObject>* objects) {
   }
 }
 
-constexpr double kBelowBasin = 0.01;  // so the two faces do not fight over the pixels
+// A cabinet or drawer under a sink stops below its basin: FloorPlan1's sink cabinet's box
+// reaches 0.12 m up into the basin, over what lies in it. It stops kBelowBasin under the
+// basin's bottom, so the two faces do not fight over the pixels.
+constexpr double kBelowBasin = 0.01;
 
 void clear_basins(std::vector<StaticObject>* objects) {
   for (const StaticObject& basin : *objects) {

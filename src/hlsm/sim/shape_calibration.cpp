@@ -249,8 +249,9 @@ std::optional<Vec3> located_from_bbox(const OrientedBox& box, const AgentState& 
 // Where along the bbox centre's ray the box, moved there, projects most like the bbox
 // (its extents decide the depth); nullopt where no depth gives a bbox IoU of
 // kMinLocatedIou. Where one border of the image cuts the bbox (its centre is not the
-// object's), the rays through the bbox's middle line up to kMaxCutOff pixels beyond that
-// border are tried, against the projection clipped as the bbox is; where two do, nullopt.
+// object's), the rays through the bbox's middle line from its uncut edge to kMaxCutOff
+// pixels beyond that border are tried, in kCutStep steps, against the projection clipped
+// as the bbox is; where two borders do, nullopt.
 constexpr double kMaxCutOff = 150.0;
 constexpr double kCutStep = 2.0;
 
@@ -262,16 +263,20 @@ std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentSta
   }
   const auto [u, v] = bbox_centre(b);
   std::vector<std::array<double, 2>> centres = {{u, v}};
-  if (cut[0] || cut[2]) {
-    const double edge = cut[0] ? b[2] + 1.0 : b[0];
-    for (double c = edge - kMaxCutOff; c <= edge + kMaxCutOff; c += kCutStep) {
-      centres.push_back({c, v});
+  // The range of the centre's column or row: from the uncut edge out past the border.
+  const auto beyond = [&](double from, double to, bool column) {
+    for (double c = from; c <= to; c += kCutStep) {
+      centres.push_back(column ? std::array<double, 2>{c, v} : std::array<double, 2>{u, c});
     }
-  } else if (cut[1] || cut[3]) {
-    const double edge = cut[1] ? b[3] : b[1] - 1.0;
-    for (double c = edge - kMaxCutOff; c <= edge + kMaxCutOff; c += kCutStep) {
-      centres.push_back({u, c});
-    }
+  };
+  if (cut[0]) {
+    beyond(-kMaxCutOff, b[2] + 1.0, true);
+  } else if (cut[2]) {
+    beyond(b[0], kFrameWidth + kMaxCutOff, true);
+  } else if (cut[1]) {
+    beyond(-kMaxCutOff, b[3], false);
+  } else if (cut[3]) {
+    beyond(b[1] - 1.0, kFrameHeight + kMaxCutOff, false);
   }
   double best = kMinLocatedIou;
   std::optional<Vec3> at;
