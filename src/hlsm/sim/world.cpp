@@ -553,8 +553,9 @@ StepResult World::put(int receptacle) {
   if (!receptacle_accepts(r.type, h.type)) {
     return StepResult::fail(FailureReason::kNotAccepted, r.id + " does not accept " + h.type);
   }
-  // AI2-THOR turns what does not fit a container or basin lengthwise a quarter about the
-  // vertical where that makes it fit (a ladle put crosswise into a narrow sink).
+  // What does not fit a container or basin as held is turned a quarter about the vertical
+  // where that makes it fit: AI2-THOR tries turned placements, and a ladle held crosswise
+  // over a narrow sink lies along it in ALFRED's frames.
   if (places_inside(r.type)) {
     const Vec3 half = (r.box.axes.transpose() * h.box.axes).cwiseAbs() * h.box.half_extents;
     const Vec3& room = r.box.half_extents;
