@@ -133,9 +133,10 @@ TEST(SceneBuilder, ACornerWindowsBoxIsFlattenedAgainstItsWall) {
   EXPECT_EQ(asset.objects[1].box.half_extents, Vec3(0.05, 0.59, 0.8));
 }
 
-// A shelf's box is its board and the space above it: it becomes the board at its bottom,
-// where the pivot is. A shelf whose pivot lies far from its box is left alone.
-TEST(SceneBuilder, AShelfsBoxBecomesTheBoardAtItsBottom) {
+// A shelf's box is the space above its board: it becomes the board under it, its top at
+// the box's bottom, where the pivot is. A shelf whose pivot lies far from its box is left
+// alone.
+TEST(SceneBuilder, AShelfsBoxBecomesTheBoardUnderIt) {
   Plan plan({});
   plan.sources.metadata.push_back(furniture("Shelf|+03.69|+00.16|+01.64", "Shelf",
                                             Vec3(3.69, 0.16, 1.64), Vec3(0.08, 0.15, 0.4)));
@@ -144,8 +145,8 @@ TEST(SceneBuilder, AShelfsBoxBecomesTheBoardAtItsBottom) {
   const SceneAsset asset = build_scene_asset(plan.sources);
   ASSERT_EQ(asset.objects.size(), 2u);
   const OrientedBox& board = asset.objects[0].box;
-  EXPECT_NEAR(board.min_y(), 0.16, 1e-9);
-  EXPECT_NEAR(board.max_y(), 0.18, 1e-9);
+  EXPECT_NEAR(board.min_y(), 0.14, 1e-9);
+  EXPECT_NEAR(board.max_y(), 0.16, 1e-9);
   EXPECT_EQ(board.half_extents.x(), 0.08);
   EXPECT_EQ(asset.objects[1].box.half_extents, Vec3(0.08, 0.09, 0.4));
 }

@@ -293,8 +293,10 @@ void flatten_against_wall(StaticObject* o) {
 // A shelf's metadata box is its board and the space above it, up to the next board: the
 // pivot (the id's height) sits at the box's bottom, where what stands on the shelf stands
 // and where ALFRED's masks of the shelf are. Drawn at the box's top, the board hung up to
-// 0.3 m too high, among what stands on the shelf below. Such a box becomes the board at its
-// bottom (also where the pivot is a few centimetres up: FloorPlan227's cards lie lower).
+// 0.3 m too high, among what stands on the shelf below. Such a box becomes the board under
+// it, its top at the box's bottom (also where the pivot is a few centimetres up:
+// FloorPlan227's cards lie lower; a board inside the box's bottom put FloorPlan302's CDs
+// 2 cm too high).
 // A pivot away from the box (a shelf matched to another object's box) leaves it alone.
 constexpr double kShelfBoard = 0.02;  // thickness
 constexpr double kPivotSlack = 0.03;  // how far outside the box the pivot may lie
@@ -308,7 +310,7 @@ void shelf_board(StaticObject* o) {
   if (pivot < b.min_y() - kPivotSlack || pivot > b.max_y() + kPivotSlack) {
     return;
   }
-  b.center.y() = b.min_y() + kShelfBoard / 2.0;
+  b.center.y() = b.min_y() - kShelfBoard / 2.0;
   b.half_extents.y() = kShelfBoard / 2.0;
 }
 
