@@ -42,7 +42,7 @@ std::string_view id_match_name(IdMatch match);
 // surface from the pose (x, z, rotation, horizon) came to rest: its centre's horizontal
 // position in the surface box's frame (`point`'s y unused). On a surface, where AI2-THOR
 // puts an object depends on where the agent stands, and from the same pose the same type
-// lands at the same point.
+// lands near the same point.
 struct SurfaceDrop {
   double x = 0.0;
   double z = 0.0;
