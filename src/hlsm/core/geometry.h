@@ -41,6 +41,12 @@ struct OrientedBox {
   double min_y() const { return bounds()[0].y(); }
   double max_y() const { return bounds()[1].y(); }
   double volume() const { return 8.0 * half_extents.prod(); }
+  // Its half extents along the axes of `frame` (columns): what it takes up in that frame.
+  Vec3 extent_along(const Mat3& frame) const {
+    return (frame.transpose() * axes).cwiseAbs() * half_extents;
+  }
+  // Standing upright: one of its axes (the second) along the world's vertical.
+  bool upright() const { return std::fabs(axes(1, 1)) >= 0.99; }
 
   // The 8 corners, in a fixed order.
   std::array<Vec3, 8> corners() const;

@@ -100,8 +100,7 @@ int initial_parent(const World& world, int index) {
 void calibrate_surfaces(World* world, const std::vector<int>& movables) {
   for (int s = 0; s < static_cast<int>(world->objects().size()); ++s) {
     const SimObject& surface = world->objects()[s];
-    if (!surface.is_static || !is_surface_type(surface.type) ||
-        std::fabs(surface.box.axes(1, 1)) < 0.99) {
+    if (!surface.is_static || !is_surface_type(surface.type) || !surface.box.upright()) {
       continue;
     }
     const double box_top = surface.box.max_y();
@@ -144,7 +143,7 @@ constexpr double kChairSeatHeight = 0.48;
 void calibrate_seats(World* world, const std::vector<int>& movables) {
   for (int s = 0; s < static_cast<int>(world->objects().size()); ++s) {
     const SimObject& seat = world->objects()[s];
-    if (!seat.is_static || !is_seat_type(seat.type) || std::fabs(seat.box.axes(1, 1)) < 0.99) {
+    if (!seat.is_static || !is_seat_type(seat.type) || !seat.box.upright()) {
       continue;
     }
     const double box_top = seat.box.max_y();

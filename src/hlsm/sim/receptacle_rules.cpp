@@ -52,6 +52,10 @@ bool is_container_type(std::string_view receptacle_type) {
   return std::find(kContainers.begin(), kContainers.end(), receptacle_type) != kContainers.end();
 }
 
+bool is_basin_type(std::string_view type) {
+  return type == "SinkBasin" || type == "BathtubBasin";
+}
+
 bool is_surface_type(std::string_view type) {
   constexpr std::array<std::string_view, 10> kSurfaces = {
       "CounterTop", "DiningTable", "CoffeeTable", "SideTable", "Desk",

@@ -18,6 +18,10 @@ bool is_specific_receptacle(std::string_view receptacle_type);
 // Receptacles whose contents sit inside rather than on top (placement and visibility).
 bool is_container_type(std::string_view receptacle_type);
 
+// The basins of sinks and bathtubs (SinkBasin, BathtubBasin): what is put in lies on
+// their bottom.
+bool is_basin_type(std::string_view type);
+
 // Furniture whose top is a surface things stand on (counters, tables, desks, shelves,
 // dressers, TV stands, carts, ottomans): drawn as slabs, calibrated to what stands on them.
 bool is_surface_type(std::string_view type);

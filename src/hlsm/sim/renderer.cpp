@@ -451,7 +451,7 @@ class GlRenderer : public Renderer {
           o.type == "GarbageCan" || o.type == "SideTable" || o.type == "DiningTable") {
         basins.push_back(o.box);
       }
-      if (o.type == "SinkBasin" || o.type == "BathtubBasin") {
+      if (is_basin_type(o.type)) {
         water.push_back(o.box.center);
       }
     }

@@ -15,6 +15,7 @@
 #include "hlsm/core/frames.h"
 #include "hlsm/core/object_id.h"
 #include "hlsm/core/paths.h"
+#include "hlsm/sim/receptacle_rules.h"
 
 namespace hlsm {
 
@@ -303,7 +304,7 @@ constexpr double kPivotSlack = 0.03;  // how far outside the box the pivot may l
 
 void shelf_board(StaticObject* o) {
   OrientedBox& b = o->box;
-  if (o->object_type != "Shelf" || std::fabs(b.axes(1, 1)) < 0.99) {
+  if (o->object_type != "Shelf" || !b.upright()) {
     return;
   }
   const double pivot = id_position(o->object_id).y();
@@ -321,8 +322,7 @@ constexpr double kMaxBasinOverhang = 0.5;
 
 void clip_basins(std::vector<StaticObject>* objects) {
   for (StaticObject& basin : *objects) {
-    if ((basin.object_type != "SinkBasin" && basin.object_type != "BathtubBasin") ||
-        !basin.box.axes.isIdentity(1e-9)) {
+    if (!is_basin_type(basin.object_type) || !basin.box.axes.isIdentity(1e-9)) {
       continue;
     }
     const std::string parent_id = basin.object_id.substr(0, basin.object_id.rfind('|'));
@@ -353,14 +353,13 @@ constexpr double kBelowBasin = 0.01;
 
 void clear_basins(std::vector<StaticObject>* objects) {
   for (const StaticObject& basin : *objects) {
-    if (basin.object_type != "SinkBasin" && basin.object_type != "BathtubBasin") {
+    if (!is_basin_type(basin.object_type)) {
       continue;
     }
     const auto in = basin.box.bounds();
     for (StaticObject& o : *objects) {
       OrientedBox& b = o.box;
-      if ((o.object_type != "Cabinet" && o.object_type != "Drawer") ||
-          std::fabs(b.axes(1, 1)) < 0.99) {
+      if ((o.object_type != "Cabinet" && o.object_type != "Drawer") || !b.upright()) {
         continue;
       }
       const auto at = b.bounds();
@@ -385,7 +384,7 @@ constexpr double kLoftClearance = 0.3;
 void raise_lofts(std::vector<StaticObject>* objects) {
   for (StaticObject& bed : *objects) {
     OrientedBox& b = bed.box;
-    if (bed.object_type != "Bed" || std::fabs(b.axes(1, 1)) < 0.99) {
+    if (bed.object_type != "Bed" || !b.upright()) {
       continue;
     }
     const auto at = b.bounds();

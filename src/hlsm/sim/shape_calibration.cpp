@@ -295,10 +295,6 @@ std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentSta
   return at;
 }
 
-bool is_basin(const std::string& type) {
-  return type == "SinkBasin" || type == "BathtubBasin";
-}
-
 // Where the ray through the bbox's centre meets the horizontal plane at height `y`;
 // nullopt at the image's border or where the ray does not come down to it.
 std::optional<Vec3> on_plane_from_bbox(double y, const AgentState& agent, const AlfredBbox& b) {
@@ -336,10 +332,10 @@ Vec3 median_point(const std::vector<Vec3>& points) {
 std::optional<Vec3> drop_sample(const SimObject& object, const SimObject& receptacle,
                                 const AgentState& agent, const AlfredBbox& bbox) {
   const std::optional<Vec3> at =
-      is_basin(receptacle.type) ? on_plane_from_bbox(object.box.center.y(), agent, bbox)
-      : is_round(object.type)   ? located_from_bbox(object.box, agent, bbox)
-      : is_slice(object.id)     ? std::nullopt
-                                : located_by_projection(object.box, agent, bbox);
+      is_basin_type(receptacle.type) ? on_plane_from_bbox(object.box.center.y(), agent, bbox)
+      : is_round(object.type)        ? located_from_bbox(object.box, agent, bbox)
+      : is_slice(object.id)          ? std::nullopt
+                                     : located_by_projection(object.box, agent, bbox);
   if (!at) {
     return std::nullopt;
   }
@@ -422,8 +418,9 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
             if (const auto at =
                     on_plane_from_bbox(o.box.center.y(), world.agent(), low.interaction->bbox)) {
               auto& by_pose = out.on_surface[t->scene.floor_plan][r.id];
-              by_pose[pose_key(put_from[index], o.type)].push_back(r.box.to_local(*at));
-              by_pose[pose_key(put_from[index], "")].push_back(r.box.to_local(*at));
+              const Vec3 local = r.box.to_local(*at);
+              by_pose[pose_key(put_from[index], o.type)].push_back(local);
+              by_pose[pose_key(put_from[index], "")].push_back(local);
             }
           }
           if (unmoved && r.is_static && r.type != "Drawer" && places_inside(r.type)) {

@@ -419,6 +419,32 @@ bool World::in_camera_view(const Vec3& point) const {
   return inside_image(agent_.camera_axes().transpose() * (point - agent_.camera_position()));
 }
 
+namespace {
+
+// A surface's calibrated point for what is put on it from the agent's pose: the one for
+// the type, else the one for any type.
+std::optional<Vec3> surface_drop_point(const SimObject& surface, const std::string& type,
+                                       const AgentState& agent) {
+  const SurfaceDrop* best = nullptr;
+  for (const SurfaceDrop& d : surface.surface_drops) {
+    const bool here = d.rotation == agent.rotation && d.horizon == agent.horizon &&
+                      std::abs(d.x - agent.x) < kSamePose && std::abs(d.z - agent.z) < kSamePose;
+    if (here && (d.object_type == type || (d.object_type.empty() && best == nullptr))) {
+      best = &d;
+    }
+  }
+  return best != nullptr ? std::optional<Vec3>(best->point) : std::nullopt;
+}
+
+// A container's or basin's calibrated drop point for the type, else for any type.
+std::optional<Vec3> drop_point(const SimObject& receptacle, const std::string& type) {
+  const auto typed = receptacle.drop_points_by_type.find(type);
+  return typed != receptacle.drop_points_by_type.end() ? std::optional<Vec3>(typed->second)
+                                                       : receptacle.drop_point;
+}
+
+}  // namespace
+
 bool places_inside(std::string_view receptacle_type) {
   return placement_of(receptacle_type) != Placement::kOn;
 }
@@ -427,7 +453,7 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
   const OrientedBox& r = objects_[receptacle].box;
   const OrientedBox& o = objects_[object].box;
   // The object's extent along the receptacle's axes.
-  const Vec3 half = (r.axes.transpose() * o.axes).cwiseAbs() * o.half_extents;
+  const Vec3 half = o.extent_along(r.axes);
   const Placement mode = placement_of(objects_[receptacle].type);
   // Object-specific receptacles (StoveBurner, CoffeeMachine, Toaster) snap what they accept
   // to their attach point: no fit test, centred on top.
@@ -477,32 +503,14 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
       break;
     }
   }
-  // Where the recorded bboxes show this very receptacle's drop point (in seen scenes) for
-  // objects of this type, or for any, that.
+  // Where the recorded bboxes (in seen scenes) show objects of this type come to rest: on a
+  // surface when put from where the agent stands (only the horizontal position counts),
+  // else at this receptacle's drop point.
   const SimObject& into = objects_[receptacle];
-  const auto typed = into.drop_points_by_type.find(objects_[object].type);
-  const std::optional<Vec3> drop = typed != into.drop_points_by_type.end()
-                                       ? std::optional<Vec3>(typed->second)
-                                       : into.drop_point;
-  // On a surface, where the recorded bboxes show this type come to rest when put from
-  // where the agent stands.
-  if (mode == Placement::kOn) {
-    const SurfaceDrop* best = nullptr;
-    for (const SurfaceDrop& d : into.surface_drops) {
-      const bool typed = d.object_type == objects_[object].type;
-      if ((typed || (d.object_type.empty() && best == nullptr)) && d.rotation == agent_.rotation &&
-          d.horizon == agent_.horizon && std::abs(d.x - agent_.x) < kSamePose &&
-          std::abs(d.z - agent_.z) < kSamePose) {
-        best = &d;
-      }
-    }
-    if (best != nullptr) {
-      for (int k : {0, 2}) {
-        local[k] = std::clamp(best->point[k], -room[k], room[k]);
-      }
-    }
-  }
-  if (drop && mode != Placement::kOn) {
+  const std::string& type = objects_[object].type;
+  const std::optional<Vec3> drop =
+      mode == Placement::kOn ? surface_drop_point(into, type, agent_) : drop_point(into, type);
+  if (drop) {
     for (int k : {0, 2}) {
       local[k] = std::clamp((*drop)[k], -room[k], room[k]);
     }
@@ -557,7 +565,7 @@ StepResult World::put(int receptacle) {
   // where that makes it fit: AI2-THOR tries turned placements, and a ladle held crosswise
   // over a narrow sink lies along it in ALFRED's frames.
   if (places_inside(r.type)) {
-    const Vec3 half = (r.box.axes.transpose() * h.box.axes).cwiseAbs() * h.box.half_extents;
+    const Vec3 half = h.box.extent_along(r.box.axes);
     const Vec3& room = r.box.half_extents;
     const bool fits = half.x() <= room.x() && half.z() <= room.z();
     const bool fits_turned = half.z() <= room.x() && half.x() <= room.z();

@@ -1,0 +1,31 @@
+#include "hlsm/core/geometry.h"
+
+#include <gtest/gtest.h>
+
+namespace hlsm {
+namespace {
+
+// A 0.4 × 0.1 × 0.2 box turned a quarter about the vertical takes up 0.2 along x and 0.4
+// along z of the world, and its own size in its own frame.
+TEST(OrientedBox, ExtentAlongAFrameIsWhatItTakesUpThere) {
+  OrientedBox box = OrientedBox::axis_aligned(Vec3(1.0, 0.5, -2.0), Vec3(0.2, 0.05, 0.1));
+  box.axes = yaw_rotation(90.0);
+  EXPECT_TRUE(box.extent_along(Mat3::Identity()).isApprox(Vec3(0.1, 0.05, 0.2), 1e-12));
+  EXPECT_TRUE(box.extent_along(box.axes).isApprox(Vec3(0.2, 0.05, 0.1), 1e-12));
+  const auto b = box.bounds();
+  EXPECT_TRUE((b[1] - b[0]).isApprox(2.0 * box.extent_along(Mat3::Identity()), 1e-12));
+}
+
+// Turned about the vertical (or upside down) a box stands upright; tipped over it does not.
+TEST(OrientedBox, UprightWhenItsSecondAxisIsVertical) {
+  OrientedBox box;
+  box.axes = yaw_rotation(37.0);
+  EXPECT_TRUE(box.upright());
+  box.axes = euler_rotation(Vec3(180.0, 0.0, 0.0));
+  EXPECT_TRUE(box.upright());
+  box.axes = euler_rotation(Vec3(0.0, 0.0, 30.0));
+  EXPECT_FALSE(box.upright());
+}
+
+}  // namespace
+}  // namespace hlsm
