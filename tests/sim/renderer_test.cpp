@@ -261,6 +261,23 @@ TEST_F(RendererTest, ACounterIsCutAroundWhatStandsUnderItsBox) {
   }
 }
 
+// A counter's top ends at the fronts of the cabinets and drawers it stands on (less its
+// overhang), not at the edge of the agent's cell: the drawer under it shows.
+TEST_F(RendererTest, ACounterTopEndsAtTheFrontsBelowIt) {
+  SceneAsset asset = test_scene();
+  asset.objects = {box_object("CounterTop|+00.00|+00.90|+00.70", "CounterTop", Vec3(0.0, 0.45, 0.7),
+                              Vec3(0.6, 0.45, 0.45)),
+                   box_object("Drawer|+00.00|+00.80|+00.53", "Drawer", Vec3(0.0, 0.8, 0.53),
+                              Vec3(0.3, 0.04, 0.2))};
+  asset.navigable = {{0, 0}};
+  const RenderedFrame f = render_from_start(asset, 45);
+  EXPECT_GT(f.instance_mask(2).count(), 100);
+  // Without bases under it, the slab reaches to the cell's edge.
+  asset.objects.pop_back();
+  const RenderedFrame alone = render_from_start(asset, 45);
+  EXPECT_GT(alone.instance_mask(1).count(), f.instance_mask(1).count());
+}
+
 // A television's box takes in its stand's foot: what lies on the stand in front of the
 // screen is inside the box, and shows, as the screen is drawn as a panel through it.
 TEST_F(RendererTest, ATelevisionIsDrawnAsItsScreen) {

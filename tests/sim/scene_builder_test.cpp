@@ -115,6 +115,23 @@ TEST(SceneBuilder, AnOpenableFacesTheFaceTowardsItsOpeningPose) {
   EXPECT_TRUE(built->front.isApprox(Vec3(0.0, 0.0, 1.0))) << built->front.transpose();
 }
 
+// Where the line to the opening pose leaves through a face with no free floor in front of
+// it (FloorPlan8's drawer beside a sink, the pose off its end), the drawer faces the floor.
+TEST(SceneBuilder, AnOpenableFacesFreeFloor) {
+  const std::string id = "Drawer|+00.58|+00.75|-01.52";
+  Plan plan({id});
+  MetadataObject drawer =
+      furniture(id, "Drawer", Vec3(0.584, 0.75, -1.52), Vec3(0.243, 0.043, 0.157));
+  drawer.flags.openable = true;
+  drawer.flags.receptacle = true;
+  plan.sources.metadata.push_back(drawer);
+  plan.sources.layout.openable[id] = OpenablePose{-0.25, -1.0, 90, 45};
+  const SceneAsset asset = build_scene_asset(plan.sources);
+  const StaticObject* built = plan.find(asset, "Drawer");
+  ASSERT_NE(built, nullptr);
+  EXPECT_TRUE(built->front.isApprox(Vec3(0.0, 0.0, 1.0))) << built->front.transpose();
+}
+
 // A corner window's metadata box spans both its walls and the room's corner between; it is
 // flattened to a panel against the face its id stands at. A thin window is left alone.
 TEST(SceneBuilder, ACornerWindowsBoxIsFlattenedAgainstItsWall) {

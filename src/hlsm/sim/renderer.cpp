@@ -102,11 +102,56 @@ void add_cut(const OrientedBox& slab, const std::vector<Vec3>& corners, std::vec
   }
 }
 
+// What a counter's or table's slab is cut around.
+struct SlabCuts {
+  std::vector<OrientedBox> basins;  // sinks set in a counter; what stands where its box reaches
+  std::vector<OrientedBox> bases;   // closed cabinets and drawers, which counters stand on
+  std::vector<std::array<int, 2>> navigable;  // sorted
+};
+
+// How far a counter top reaches out over the fronts of the cabinets it stands on.
+constexpr double kCounterOverhang = 0.03;
+
+// How far beyond the edge [lo, hi] (along `along`, at `edge` on the other axis, facing
+// `dir`) the floor reaches before the nearest base under the slab, less the overhang; 0
+// where no base lies within a cell.
+double floor_beyond(const OrientedBox& slab, const std::vector<OrientedBox>& bases, int along,
+                    double lo, double hi, double edge, double dir) {
+  constexpr double kCell = 0.25;
+  const int across = 2 - along;  // x (0) <-> z (2)
+  double reach = 0.0;
+  bool found = false;
+  for (const OrientedBox& b : bases) {
+    const Vec3 under = slab.to_local(b.center);
+    if (b.max_y() > slab.max_y() + 0.02 || b.max_y() < slab.min_y() - 0.6 ||
+        std::abs(under.x()) > slab.half_extents.x() ||
+        std::abs(under.z()) > slab.half_extents.z()) {
+      continue;
+    }
+    double min_a = 1e30;
+    double max_a = -1e30;
+    double near = 1e30;
+    for (const Vec3& c : b.corners()) {
+      min_a = std::min(min_a, c[along]);
+      max_a = std::max(max_a, c[along]);
+      near = std::min(near, dir * (c[across] - edge));
+    }
+    if (max_a <= lo || min_a >= hi || near < -1e-3 || near > kCell) {
+      continue;
+    }
+    const double d = std::max(0.0, near - kCounterOverhang);
+    reach = found ? std::min(reach, d) : d;
+    found = true;
+  }
+  return reach;
+}
+
 // The navigable floor cells under a slab, as holes: where the agent can stand there is no
 // counter top. (An L-shaped counter's metadata box spans the floor inside the L; without
-// the cut it would be drawn as a table over the kitchen.)
-void add_floor_cuts(const OrientedBox& slab, const std::vector<std::array<int, 2>>& navigable,
-                    std::vector<Rect>* cut) {
+// the cut it would be drawn as a table over the kitchen.) A hole reaches on to the front of
+// the cabinets the counter stands on, less its overhang: the cells next to the agent's are
+// not free, yet the top ends at the cabinets' fronts and the drawers below it show.
+void add_floor_cuts(const OrientedBox& slab, const SlabCuts& cuts, std::vector<Rect>* cut) {
   double min_x = 1e30;
   double max_x = -1e30;
   double min_z = 1e30;
@@ -123,15 +168,23 @@ void add_floor_cuts(const OrientedBox& slab, const std::vector<std::array<int, 2
        i <= static_cast<int>(std::ceil((max_x + kHalf) / 0.25)); ++i) {
     for (int k = static_cast<int>(std::floor((min_z - kHalf) / 0.25));
          k <= static_cast<int>(std::ceil((max_z + kHalf) / 0.25)); ++k) {
-      if (!std::binary_search(navigable.begin(), navigable.end(), std::array<int, 2>{i, k})) {
+      if (!std::binary_search(cuts.navigable.begin(), cuts.navigable.end(),
+                              std::array<int, 2>{i, k})) {
         continue;
       }
-      const double x = i * 0.25;
-      const double z = k * 0.25;
-      add_cut(slab,
-              {Vec3(x - kHalf, y, z - kHalf), Vec3(x + kHalf, y, z - kHalf),
-               Vec3(x - kHalf, y, z + kHalf), Vec3(x + kHalf, y, z + kHalf)},
-              cut);
+      double x0 = i * 0.25 - kHalf;
+      double x1 = i * 0.25 + kHalf;
+      double z0 = k * 0.25 - kHalf;
+      double z1 = k * 0.25 + kHalf;
+      const double wx0 = floor_beyond(slab, cuts.bases, 2, z0, z1, x0, -1.0);
+      const double wx1 = floor_beyond(slab, cuts.bases, 2, z0, z1, x1, 1.0);
+      const double wz0 = floor_beyond(slab, cuts.bases, 0, x0, x1, z0, -1.0);
+      const double wz1 = floor_beyond(slab, cuts.bases, 0, x0, x1, z1, 1.0);
+      x0 -= wx0;
+      x1 += wx1;
+      z0 -= wz0;
+      z1 += wz1;
+      add_cut(slab, {Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x0, y, z1), Vec3(x1, y, z1)}, cut);
     }
   }
 }
@@ -251,8 +304,7 @@ OrientedBox tv_panel(const OrientedBox& box) {
 }
 
 void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t instance,
-                      const std::vector<OrientedBox>& basins,
-                      const std::vector<std::array<int, 2>>& navigable) {
+                      const SlabCuts& cuts) {
   const std::int32_t cls = class_index(o.type);
   // An open drawer shows what is in it from above, like a basin.
   const Shape shape = o.type == "Drawer" && o.is_open ? Shape::kBasin : shape_of(o.type);
@@ -264,13 +316,13 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
       slab.half_extents.y() = thickness;
       std::vector<Rect> cut;
       if (o.type == "CounterTop") {
-        for (const OrientedBox& b : basins) {
+        for (const OrientedBox& b : cuts.basins) {
           const auto corners = b.corners();
           add_cut(slab, std::vector<Vec3>(corners.begin(), corners.end()), &cut);
         }
       }
       if (o.is_static) {
-        add_floor_cuts(slab, navigable, &cut);
+        add_floor_cuts(slab, cuts, &cut);
       }
       add_slab(out, slab, cut, instance, cls);
       return;
@@ -376,8 +428,8 @@ class GlRenderer : public Renderer {
 
   void set_scene(const SceneAsset& asset) override {
     room_.clear();
-    navigable_ = asset.navigable;
-    std::sort(navigable_.begin(), navigable_.end());
+    cuts_.navigable = asset.navigable;
+    std::sort(cuts_.navigable.begin(), cuts_.navigable.end());
     const double floor = asset.floor_y;
     const double ceiling = asset.ceiling_y;
     floor_y_ = floor;
@@ -440,7 +492,9 @@ class GlRenderer : public Renderer {
     }
     // What a counter's slab is cut around: sinks set in it, and fridges, garbage cans and
     // tables standing where an L-shaped counter's box reaches.
-    std::vector<OrientedBox> basins;
+    SlabCuts& cuts = cuts_;
+    cuts.basins.clear();
+    cuts.bases.clear();
     std::vector<Vec3> water;  // basins' centres, for faucets
     std::vector<OrientedBox> surfaces;
     for (const SimObject& o : objects) {
@@ -449,7 +503,10 @@ class GlRenderer : public Renderer {
       }
       if (o.type == "SinkBasin" || o.type == "Sink" || o.type == "Fridge" ||
           o.type == "GarbageCan" || o.type == "SideTable" || o.type == "DiningTable") {
-        basins.push_back(o.box);
+        cuts.basins.push_back(o.box);
+      }
+      if (o.is_static && !o.is_open && (o.type == "Cabinet" || o.type == "Drawer")) {
+        cuts.bases.push_back(o.box);
       }
       if (is_basin_type(o.type)) {
         water.push_back(o.box.center);
@@ -473,7 +530,7 @@ class GlRenderer : public Renderer {
         }
         SimObject spout = o;
         spout.box = faucet_spout(o.box, *nearest);
-        add_object_shape(&vertices, spout, i + 1, basins, navigable_);
+        add_object_shape(&vertices, spout, i + 1, cuts);
         continue;
       }
       // What reaches below the floor (a fridge's box) shows its bottom just above it: an
@@ -498,11 +555,11 @@ class GlRenderer : public Renderer {
           const double bottom = std::min(support + kAboveFloor, top);
           raised.box.center.y() = 0.5 * (top + bottom);
           raised.box.half_extents.y() = 0.5 * (top - bottom);
-          add_object_shape(&vertices, raised, i + 1, basins, navigable_);
+          add_object_shape(&vertices, raised, i + 1, cuts);
           continue;
         }
       }
-      add_object_shape(&vertices, o, i + 1, basins, navigable_);
+      add_object_shape(&vertices, o, i + 1, cuts);
     }
     vertices.insert(vertices.end(), room_.begin(), room_.end());
 
@@ -661,7 +718,7 @@ class GlRenderer : public Renderer {
   GLuint framebuffer_ = 0;
   std::vector<Vertex> room_;
   double floor_y_ = 0.0;
-  std::vector<std::array<int, 2>> navigable_;  // sorted, for the slabs' floor cuts
+  SlabCuts cuts_;  // what the slabs are cut around (the navigable cells are the scene's)
 };
 
 }  // namespace

@@ -241,14 +241,39 @@ Vec3 horizontal_offset(const Vec3& alfred, const Vec3& metadata) {
   return {alfred.x() - metadata.x(), 0.0, alfred.z() - metadata.z()};
 }
 
+// How many navigable cells lie within kFrontReach in front of a box's face (`axis`, a
+// horizontal box axis times its sign), across the face's width.
+constexpr double kFrontReach = 1.0;
+int free_cells_in_front(const OrientedBox& box, int k, double sign,
+                        const std::vector<std::array<int, 2>>& navigable) {
+  const int other = 2 - k;
+  int n = 0;
+  for (const auto& c : navigable) {
+    const Vec3 local = box.to_local(Vec3(c[0] * kGrid, box.center.y(), c[1] * kGrid));
+    const double out = sign * local[k] - box.half_extents[k];
+    if (out > 0.0 && out <= kFrontReach &&
+        std::abs(local[other]) <= box.half_extents[other] + kGrid / 2) {
+      ++n;
+    }
+  }
+  return n;
+}
+
 // The horizontal local axis of `box` whose face the line from its centre towards `toward`
-// leaves through: a wide, shallow drawer faces the side it is shallow on even when the
-// agent stands off to its end.
-Vec3 facing_axis(const OrientedBox& box, const Vec3& toward) {
+// (where the agent opens it) leaves through: a wide, shallow drawer faces the side it is
+// shallow on even when the agent stands off to its end. Where that face has no free floor
+// in front of it and another has, the one of those the line leaves through most nearly
+// (FloorPlan8's line leaves a drawer beside a sink through its side, by a hair).
+Vec3 facing_axis(const OrientedBox& box, const Vec3& toward,
+                 const std::vector<std::array<int, 2>>& navigable) {
   Vec3 d = toward - box.center;
   d.y() = 0.0;
-  Vec3 best = Vec3::Zero();
-  double best_dot = -1e9;
+  struct Face {
+    Vec3 axis;
+    double score;
+    int free;
+  };
+  std::vector<Face> faces;
   for (int k : {0, 2}) {
     for (double sign : {1.0, -1.0}) {
       Vec3 axis = sign * box.axes.col(k);
@@ -257,14 +282,22 @@ Vec3 facing_axis(const OrientedBox& box, const Vec3& toward) {
         continue;
       }
       axis.normalize();
-      const double dot = axis.dot(d) / std::max(box.half_extents[k], 1e-3);
-      if (dot > best_dot) {
-        best_dot = dot;
-        best = axis;
-      }
+      faces.push_back({axis, axis.dot(d) / std::max(box.half_extents[k], 1e-3),
+                       free_cells_in_front(box, k, sign, navigable)});
     }
   }
-  return best;
+  if (faces.empty()) {
+    return Vec3::Zero();
+  }
+  const auto by_score = [](const Face& a, const Face& b) { return a.score < b.score; };
+  const Face best = *std::max_element(faces.begin(), faces.end(), by_score);
+  if (best.free > 0) {
+    return best.axis;
+  }
+  std::vector<Face> open;
+  std::copy_if(faces.begin(), faces.end(), std::back_inserter(open),
+               [](const Face& f) { return f.free > 0; });
+  return open.empty() ? best.axis : std::max_element(open.begin(), open.end(), by_score)->axis;
 }
 
 constexpr double kWallSetback = 0.1;
@@ -760,7 +793,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
         }
       }
     }
-    o.front = facing_axis(o.box, toward);
+    o.front = facing_axis(o.box, toward, asset.navigable);
     // The agent stands clear of the door's swing: the hinge is on the side of the front
     // away from where it stands (left of the front, seen from outside, if centred).
     const Vec3 across = Vec3::UnitY().cross(o.front).normalized();  // left, seen from outside
