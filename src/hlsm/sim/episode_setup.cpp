@@ -184,6 +184,20 @@ void settle_on_supports(World* world, const std::vector<int>& movables) {
 
 }  // namespace
 
+const MovableReference* nearest_movable(const SceneAsset& asset, const std::string& type,
+                                        const Vec3& position) {
+  const MovableReference* ref = nullptr;
+  double best = 1e30;
+  for (const MovableReference& m : asset.movables) {
+    const double d = (m.position - position).squaredNorm();
+    if (m.object_type == type && d < best) {
+      best = d;
+      ref = &m;
+    }
+  }
+  return ref;
+}
+
 World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
   if (t.scene.floor_plan != asset.floor_plan) {
     throw Error("trajectory " + t.path.string() + " is in " + t.scene.floor_plan +
@@ -198,15 +212,7 @@ World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
   for (const ObjectPose& pose : t.scene.object_poses) {
     const std::string type = pose.object_type();
     const Vec3 position(pose.position.x, pose.position.y, pose.position.z);
-    const MovableReference* ref = nullptr;
-    double best = 1e30;
-    for (const MovableReference& m : asset.movables) {
-      const double d = (m.position - position).squaredNorm();
-      if (m.object_type == type && d < best) {
-        best = d;
-        ref = &m;
-      }
-    }
+    const MovableReference* ref = nearest_movable(asset, type, position);
     SimObject o;
     o.type = type;
     const Mat3 rotation = euler_rotation(Vec3(pose.rotation.x, pose.rotation.y, pose.rotation.z));

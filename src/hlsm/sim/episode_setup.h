@@ -9,6 +9,11 @@
 
 namespace hlsm {
 
+// The metadata movable of `type` whose pivot is nearest `position`, whose shape and flags
+// an object posed there takes; nullptr where the scene has none of the type.
+const MovableReference* nearest_movable(const SceneAsset& asset, const std::string& type,
+                                        const Vec3& position);
+
 // Throws hlsm::Error if the trajectory is not of the asset's floor plan.
 World make_episode_world(const SceneAsset& asset, const Trajectory& trajectory);
 

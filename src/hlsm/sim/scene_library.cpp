@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 51;
+constexpr int kBuilderVersion = 52;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -144,6 +144,13 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
   for (SceneAsset& asset : assets) {
     turn_movables(&asset, calibration.turns());
     move_movables(&asset, calibration.moves());
+  }
+  const auto mirrored =
+      calibrate_mirrored_pivots(by_name, calibration_set, &calibration.mirrored_pivots);
+  for (SceneAsset& asset : assets) {
+    if (const auto m = mirrored.find(asset.floor_plan); m != mirrored.end()) {
+      mirror_pivots(&asset, m->second);
+    }
   }
   const auto slices = calibrate_slice_rows(by_name, calibration_set);
   for (SceneAsset& asset : assets) {
