@@ -132,6 +132,26 @@ TEST(SceneBuilder, AnOpenableFacesFreeFloor) {
   EXPECT_TRUE(built->front.isApprox(Vec3(0.0, 0.0, 1.0))) << built->front.transpose();
 }
 
+// The walls stand behind where movable objects start, not only behind free floor and
+// furniture: a cloth on the floor 0.65 m beyond the last free cell (FloorPlan303's) is
+// inside the room.
+TEST(SceneBuilder, WallsStandBehindWhereMovablesStart) {
+  Plan plan({});
+  // No wall crosses the line z = 0 between the last free cell and x.
+  const auto beyond_walls = [](const SceneAsset& asset, double x) {
+    return std::none_of(asset.walls.begin(), asset.walls.end(), [&](const WallSegment& w) {
+      return w.x0 == w.x1 && w.x0 > 1.0 && w.x0 < x && std::min(w.z0, w.z1) < 0.0 &&
+             std::max(w.z0, w.z1) > 0.0;
+    });
+  };
+  EXPECT_FALSE(beyond_walls(build_scene_asset(plan.sources), 1.65));
+  ObjectPose cloth;
+  cloth.object_name = "Cloth_1a2b3c4d";
+  cloth.position = {1.65, 0.0, 0.0};
+  plan.trajectory.scene.object_poses.push_back(cloth);
+  EXPECT_TRUE(beyond_walls(build_scene_asset(plan.sources), 1.65 + 0.1));
+}
+
 // A corner window's metadata box spans both its walls and the room's corner between; it is
 // flattened to a panel against the face its id stands at. A thin window is left alone.
 TEST(SceneBuilder, ACornerWindowsBoxIsFlattenedAgainstItsWall) {

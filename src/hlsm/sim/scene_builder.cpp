@@ -440,10 +440,13 @@ void raise_lofts(std::vector<StaticObject>* objects) {
   }
 }
 
-void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
-  // Inside = navigable cells and every cell under an object of the room (counters hang
-  // over cabinets, shelves over counters: the walls stand behind all of them);
-  // everything that the outside can reach by a flood fill is outside.
+void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_positions,
+                   std::vector<WallSegment>* walls) {
+  // Inside = navigable cells, every cell under an object of the room (counters hang over
+  // cabinets, shelves over counters: the walls stand behind all of them) and every cell
+  // near where a movable object starts in one of the scene's trajectories (FloorPlan303's
+  // cloth lies on the floor beyond the last free cell, and a wall hid it); everything that
+  // the outside can reach by a flood fill is outside.
   std::unordered_set<long long> inside;
   int min_x = 1 << 30;
   int min_z = 1 << 30;
@@ -473,6 +476,17 @@ void compute_walls(const SceneAsset& asset, std::vector<WallSegment>* walls) {
         const Vec3 near = o.box.closest_point(centre);
         if (std::fabs(near.x() - centre.x()) <= kGrid / 2 + kFootprintReach &&
             std::fabs(near.z() - centre.z()) <= kGrid / 2 + kFootprintReach) {
+          mark(x, z);
+        }
+      }
+    }
+  }
+  for (const Vec3& p : movable_positions) {
+    const int reach = static_cast<int>(std::ceil((kGrid / 2 + kFootprintReach) / kGrid));
+    for (int x = to_cell(p.x()) - reach; x <= to_cell(p.x()) + reach; ++x) {
+      for (int z = to_cell(p.z()) - reach; z <= to_cell(p.z()) + reach; ++z) {
+        if (std::fabs(x * kGrid - p.x()) <= kGrid / 2 + kFootprintReach &&
+            std::fabs(z * kGrid - p.z()) <= kGrid / 2 + kFootprintReach) {
           mark(x, z);
         }
       }
@@ -808,7 +822,13 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   clip_basins(&asset.objects);
   clear_basins(&asset.objects);
   raise_lofts(&asset.objects);
-  compute_walls(asset, &asset.walls);
+  std::vector<Vec3> movable_positions;
+  for (const Trajectory* t : s.trajectories) {
+    for (const ObjectPose& p : t->scene.object_poses) {
+      movable_positions.emplace_back(p.position.x, p.position.y, p.position.z);
+    }
+  }
+  compute_walls(asset, movable_positions, &asset.walls);
   return asset;
 }
 
