@@ -278,17 +278,20 @@ TEST_F(RendererTest, ACounterTopEndsAtTheFrontsBelowIt) {
   EXPECT_GT(alone.instance_mask(1).count(), f.instance_mask(1).count());
 }
 
-// A television's box takes in its stand's foot: what lies on the stand in front of the
-// screen is inside the box, and shows, as the screen is drawn as a panel through it.
-TEST_F(RendererTest, ATelevisionIsDrawnAsItsScreen) {
-  SceneAsset asset = test_scene();
-  asset.objects = {box_object("Television|+00.00|+01.00|+00.90", "Television", Vec3(0.0, 1.0, 0.9),
-                              Vec3(0.5, 0.35, 0.2)),
-                   box_object("CreditCard|+00.00|+00.70|+00.78", "CreditCard", Vec3(0.0, 0.7, 0.78),
-                              Vec3(0.05, 0.03, 0.03))};
-  const RenderedFrame f = render_from_start(asset, 30);
-  EXPECT_GT(f.instance_mask(1).count(), 5000);
-  EXPECT_GT(f.instance_mask(2).count(), 50);
+// A television's box takes in its stand's foot, a desktop computer's its keyboard: what
+// lies in front of the screen is inside the box, and shows, as the screen is drawn as a
+// panel through it.
+TEST_F(RendererTest, ScreensAreDrawnAsPanels) {
+  for (const char* type : {"Television", "Desktop"}) {
+    SceneAsset asset = test_scene();
+    asset.objects = {box_object(std::string(type) + "|+00.00|+01.00|+00.90", type,
+                                Vec3(0.0, 1.0, 0.9), Vec3(0.5, 0.35, 0.2)),
+                     box_object("CreditCard|+00.00|+00.70|+00.78", "CreditCard",
+                                Vec3(0.0, 0.7, 0.78), Vec3(0.05, 0.03, 0.03))};
+    const RenderedFrame f = render_from_start(asset, 30);
+    EXPECT_GT(f.instance_mask(1).count(), 5000) << type;
+    EXPECT_GT(f.instance_mask(2).count(), 50) << type;
+  }
 }
 
 }  // namespace

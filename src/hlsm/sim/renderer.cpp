@@ -292,8 +292,9 @@ OrientedBox faucet_spout(const OrientedBox& box, const Vec3& basin) {
   return spout;
 }
 
-// A television's box takes in its stand's foot; the screen, what stands between the wall
-// and the room, is a panel through the box's middle, kTvPanel thick.
+// A television's box takes in its stand's foot, a desktop computer's its keyboard and
+// stand; the screen, what stands between the wall and the room, is a panel through the
+// box's middle, kTvPanel thick (FloorPlan316's desktop box hid a bowl behind the screen).
 constexpr double kTvPanel = 0.05;
 
 OrientedBox tv_panel(const OrientedBox& box) {
@@ -338,7 +339,7 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
       add_cylinder(out, o.box, instance, cls, shape == Shape::kOpenCylinder);
       return;
     case Shape::kBox: {
-      if (o.type == "Television") {
+      if (o.type == "Television" || o.type == "Desktop") {
         add_box(out, tv_panel(o.box), instance, cls, Vec3::Zero());
         return;
       }
