@@ -294,5 +294,18 @@ TEST_F(RendererTest, ScreensAreDrawnAsPanels) {
   }
 }
 
+// A house plant's box takes in its leaves, which ALFRED's frames see through: what stands
+// among them (FloorPlan216's statue) shows; the pot and stem are drawn.
+TEST_F(RendererTest, AHousePlantIsDrawnAsItsPotAndStem) {
+  SceneAsset asset = test_scene();
+  asset.objects = {box_object("HousePlant|+00.00|+00.50|+00.90", "HousePlant", Vec3(0.0, 1.0, 0.9),
+                              Vec3(0.3, 0.5, 0.3)),
+                   box_object("Statue|+00.15|+01.20|+00.75", "Statue", Vec3(0.15, 1.2, 0.75),
+                              Vec3(0.05, 0.15, 0.05))};
+  const RenderedFrame f = render_from_start(asset, 30);
+  EXPECT_GT(f.instance_mask(1).count(), 1000);
+  EXPECT_GT(f.instance_mask(2).count(), 500);
+}
+
 }  // namespace
 }  // namespace hlsm

@@ -304,6 +304,24 @@ OrientedBox tv_panel(const OrientedBox& box) {
   return panel;
 }
 
+// A house plant's box takes in its leaves, which ALFRED's frames see through (FloorPlan216's
+// statue stands among them): it is drawn as its pot, the bottom kPotHeight of the box, and
+// a stem kStemWidth of its width up to the top.
+constexpr double kPotHeight = 0.3;
+constexpr double kStemWidth = 0.15;
+
+void add_house_plant(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t instance,
+                     std::int32_t cls) {
+  OrientedBox pot = box;
+  pot.half_extents.y() = kPotHeight * box.half_extents.y();
+  pot.center = box.center - box.axes.col(1) * (box.half_extents.y() - pot.half_extents.y());
+  add_cylinder(out, pot, instance, cls, false);
+  OrientedBox stem = box;
+  stem.half_extents.x() *= kStemWidth;
+  stem.half_extents.z() *= kStemWidth;
+  add_cylinder(out, stem, instance, cls, false);
+}
+
 void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t instance,
                       const SlabCuts& cuts) {
   const std::int32_t cls = class_index(o.type);
@@ -339,6 +357,10 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
       add_cylinder(out, o.box, instance, cls, shape == Shape::kOpenCylinder);
       return;
     case Shape::kBox: {
+      if (o.type == "HousePlant") {
+        add_house_plant(out, o.box, instance, cls);
+        return;
+      }
       if (o.type == "Television" || o.type == "Desktop") {
         add_box(out, tv_panel(o.box), instance, cls, Vec3::Zero());
         return;
