@@ -87,14 +87,6 @@ TEST(MoveMovables, SlimsTheTwoSmallerHalfExtents) {
   EXPECT_TRUE(asset.movables[0].half_extents.isApprox(Vec3(0.12, 0.005, 0.01)));
 }
 
-TEST(MirrorPivots, MirrorsTheHorizontalOffsetOfTheNamedTypes) {
-  SceneAsset asset = one_knife_and_one_apple();
-  asset.movables[1].pivot_to_center = Vec3(0.03, 0.04, -0.02);
-  mirror_pivots(&asset, {"Knife"});
-  EXPECT_TRUE(asset.movables[0].pivot_to_center.isApprox(Vec3(-0.1, 0.02, 0.0)));
-  EXPECT_TRUE(asset.movables[1].pivot_to_center.isApprox(Vec3(0.03, 0.04, -0.02)));
-}
-
 // On the real data: the built library's calibration turns butter knives a quarter, and
 // the turn makes their boxes match ALFRED's bboxes far better; fitted slice rows put the
 // slice the expert picks nearest its recorded bbox far more often.
@@ -113,17 +105,18 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   const auto iou = knife.at("mean_bbox_iou_by_quarter_turn").get<std::vector<double>>();
   EXPECT_GT(knife.at("mean_bbox_iou_turned_and_moved").get<double>(), iou[0] + 0.3);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Microwave").at("samples").get<int>(), 100);
-  // Some scenes' butter knives lie on the other side of their pivot, and gain from it.
-  int mirrored = 0;
-  for (const auto& [plan, types] : calibration.at("mirrored_pivots").items()) {
+  // Some scenes' butter knives lie half round from the others', and gain from the turn.
+  int turned = 0;
+  for (const auto& [plan, types] : calibration.at("scene_turns").items()) {
     if (types.contains("ButterKnife")) {
-      ++mirrored;
+      ++turned;
+      EXPECT_EQ(types.at("ButterKnife").at("quarter_turns").get<int>(), 2) << plan;
       EXPECT_GT(types.at("ButterKnife").at("mean_bbox_iou").get<double>(),
                 types.at("ButterKnife").at("mean_bbox_iou_before").get<double>() + 0.05)
           << plan;
     }
   }
-  EXPECT_GE(mirrored, 3);
+  EXPECT_GE(turned, 3);
   // Drop points per object type put what the expert left in a fridge where it shows.
   EXPECT_GT(calibration.at("typed_drop_points").get<int>(), 100);
   // and per pose on surfaces.

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 54;
+constexpr int kBuilderVersion = 55;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -145,11 +145,12 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
     turn_movables(&asset, calibration.turns());
     move_movables(&asset, calibration.moves());
   }
-  const auto mirrored =
-      calibrate_mirrored_pivots(by_name, calibration_set, &calibration.mirrored_pivots);
+  // Then per scene, where its models lie turned from the type's.
+  const auto scene_turns =
+      calibrate_scene_turns(by_name, calibration_set, &calibration.scene_turns);
   for (SceneAsset& asset : assets) {
-    if (const auto m = mirrored.find(asset.floor_plan); m != mirrored.end()) {
-      mirror_pivots(&asset, m->second);
+    if (const auto t = scene_turns.find(asset.floor_plan); t != scene_turns.end()) {
+      turn_movables(&asset, t->second);
     }
   }
   const auto slices = calibrate_slice_rows(by_name, calibration_set);

@@ -127,24 +127,23 @@ std::string ShapeCalibration::to_json() const {
     }
     return j;
   };
-  return nlohmann::json{
-      {"movable_shapes", types},
-      {"untouched_bbox_iou", fits(untouched)},
-      {"placed_bbox_iou", fits(placed)},
-      {"held_out",
-       {{"untouched_bbox_iou_before", fits(held_out_untouched_before)},
-        {"untouched_bbox_iou", fits(held_out_untouched)},
-        {"placed_bbox_iou_before", fits(held_out_placed_before)},
-        {"placed_bbox_iou", fits(held_out_placed)}}},
-      {"drop_points", drop_points},
-      {"typed_drop_points", typed_drop_points},
-      {"surface_drops", surface_drops},
-      {"mirrored_pivots",
-       mirrored_pivots.empty() ? nlohmann::json::object() : nlohmann::json::parse(mirrored_pivots)},
-      {"slice_rows",
-       slice_rows.empty() ? nlohmann::json::object() : nlohmann::json::parse(slice_rows)},
-      {"min_samples", kMinCalibrationSamples},
-      {"min_iou_gain", kMinIouGain}}
+  return nlohmann::json{{"movable_shapes", types},
+                        {"untouched_bbox_iou", fits(untouched)},
+                        {"placed_bbox_iou", fits(placed)},
+                        {"held_out",
+                         {{"untouched_bbox_iou_before", fits(held_out_untouched_before)},
+                          {"untouched_bbox_iou", fits(held_out_untouched)},
+                          {"placed_bbox_iou_before", fits(held_out_placed_before)},
+                          {"placed_bbox_iou", fits(held_out_placed)}}},
+                        {"drop_points", drop_points},
+                        {"typed_drop_points", typed_drop_points},
+                        {"surface_drops", surface_drops},
+                        {"scene_turns", scene_turns.empty() ? nlohmann::json::object()
+                                                            : nlohmann::json::parse(scene_turns)},
+                        {"slice_rows", slice_rows.empty() ? nlohmann::json::object()
+                                                          : nlohmann::json::parse(slice_rows)},
+                        {"min_samples", kMinCalibrationSamples},
+                        {"min_iou_gain", kMinIouGain}}
       .dump(1);
 }
 
@@ -358,7 +357,10 @@ struct UntouchedSample {
   AgentState agent;
   AlfredBbox bbox{};
   std::string floor_plan;
-  Vec3 to_mirrored = Vec3::Zero();  // what moves the box to its pivot's other side
+  // The reference the box was made from (nullptr: none of the type), and the pose's
+  // rotation, which takes the reference's frame to the world's.
+  const MovableReference* reference = nullptr;
+  Mat3 pose = Mat3::Identity();
 };
 
 struct BboxSamples {
@@ -411,13 +413,10 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
           if (const auto id = try_parse_object_id(o.id); id && o.type == id->object_type()) {
             const Vec3 pivot(id->x, id->y, id->z);
             const MovableReference* ref = nearest_movable(*it->second, o.type, pivot);
-            // The pose's rotation takes the reference's axes to the box's.
-            const Mat3 pose =
-                ref != nullptr ? Mat3(o.box.axes * ref->local_axes.transpose()) : Mat3::Identity();
-            const Vec3 offset = ref != nullptr ? ref->pivot_to_center : Vec3::Zero();
             out.untouched_samples[o.type].push_back(
-                {o.box, pivot, world.agent(), low.interaction->bbox, t->scene.floor_plan,
-                 pose * Vec3(-2.0 * offset.x(), 0.0, -2.0 * offset.z())});
+                {o.box, pivot, world.agent(), low.interaction->bbox, t->scene.floor_plan, ref,
+                 ref != nullptr ? Mat3(o.box.axes * ref->local_axes.transpose())
+                                : Mat3::Identity()});
           }
         }
         if (const auto p = put.find(index); p != put.end()) {
@@ -823,52 +822,59 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
   return calibration;
 }
 
-std::map<std::string, std::set<std::string>> calibrate_mirrored_pivots(
+std::map<std::string, std::map<std::string, int>> calibrate_scene_turns(
     const std::map<std::string, const SceneAsset*>& assets,
     const std::vector<const Trajectory*>& trajectories, std::string* report) {
-  // The untouched samples of each floor plan and type.
+  // The untouched samples of each floor plan and type that come from a reference.
   std::map<std::string, std::map<std::string, std::vector<UntouchedSample>>> grouped;
   for (auto& [type, samples] : bbox_samples(assets, trajectories).untouched_samples) {
     for (UntouchedSample& x : samples) {
-      grouped[x.floor_plan][type].push_back(std::move(x));
+      if (x.reference != nullptr) {
+        grouped[x.floor_plan][type].push_back(std::move(x));
+      }
     }
   }
-  std::map<std::string, std::set<std::string>> out;
+  std::map<std::string, std::map<std::string, int>> out;
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [plan, by_type] : grouped) {
     for (const auto& [type, samples] : by_type) {
       if (static_cast<int>(samples.size()) < kMinCalibrationSamples) {
         continue;
       }
-      double as_is = 0.0;
-      double mirrored = 0.0;
-      for (const UntouchedSample& x : samples) {
-        as_is += std::max(0.0, projected_bbox_iou(x.box, x.agent, x.bbox));
-        OrientedBox box = x.box;
-        box.center += x.to_mirrored;
-        mirrored += std::max(0.0, projected_bbox_iou(box, x.agent, x.bbox));
+      // Mean bbox IoU with the reference turned `q` quarters about its pivot.
+      const auto mean_iou = [&](int q) {
+        const Mat3 turn = yaw_rotation(90.0 * q);
+        double sum = 0.0;
+        for (const UntouchedSample& x : samples) {
+          const MovableReference& ref = *x.reference;
+          OrientedBox box = x.box;
+          const Vec3 pivot = x.box.center - x.pose * ref.pivot_to_center;
+          box.center = pivot + x.pose * turn * ref.pivot_to_center;
+          box.axes = x.pose * turn * ref.local_axes;
+          sum += std::max(0.0, projected_bbox_iou(box, x.agent, x.bbox));
+        }
+        return sum / static_cast<double>(samples.size());
+      };
+      const double before = mean_iou(0);
+      int best_turn = 0;
+      double best = before;
+      for (int q = 1; q < 4; ++q) {
+        if (const double iou = mean_iou(q); iou > best) {
+          best = iou;
+          best_turn = q;
+        }
       }
-      as_is /= static_cast<double>(samples.size());
-      mirrored /= static_cast<double>(samples.size());
-      if (mirrored >= as_is + kMinIouGain) {
-        out[plan].insert(type);
+      if (best_turn != 0 && best >= before + kMinIouGain) {
+        out[plan][type] = best_turn;
         j[plan][type] = {{"samples", samples.size()},
-                         {"mean_bbox_iou_before", as_is},
-                         {"mean_bbox_iou", mirrored}};
+                         {"quarter_turns", best_turn},
+                         {"mean_bbox_iou_before", before},
+                         {"mean_bbox_iou", best}};
       }
     }
   }
   *report = j.dump();
   return out;
-}
-
-void mirror_pivots(SceneAsset* asset, const std::set<std::string>& types) {
-  for (MovableReference& m : asset->movables) {
-    if (types.count(m.object_type) > 0) {
-      m.pivot_to_center.x() = -m.pivot_to_center.x();
-      m.pivot_to_center.z() = -m.pivot_to_center.z();
-    }
-  }
 }
 
 }  // namespace hlsm

@@ -50,11 +50,11 @@ struct ShapeCalibration {
   std::map<std::string, BboxFit> held_out_placed_before;
   std::map<std::string, BboxFit> held_out_untouched;
   std::map<std::string, BboxFit> held_out_placed;
-  int drop_points = 0;          // receptacles given a drop point
-  int typed_drop_points = 0;    // drop points for an object type
-  int surface_drops = 0;        // drop points on surfaces, for a pose and an object type
-  std::string slice_rows;       // slice_fits_json of the slice row fit
-  std::string mirrored_pivots;  // calibrate_mirrored_pivots' report
+  int drop_points = 0;        // receptacles given a drop point
+  int typed_drop_points = 0;  // drop points for an object type
+  int surface_drops = 0;      // drop points on surfaces, for a pose and an object type
+  std::string slice_rows;     // slice_fits_json of the slice row fit
+  std::string scene_turns;    // calibrate_scene_turns' report
 
   // Quarter turns, and moves, per type: only those that change something.
   std::map<std::string, int> turns() const;
@@ -81,17 +81,15 @@ void turn_movables(SceneAsset* asset, const std::map<std::string, int>& quarter_
 // per type).
 void move_movables(SceneAsset* asset, const std::map<std::string, std::array<double, 3>>& moves);
 
-// Per floor plan, the movable types whose box lies on the other side of its pivot: a scene
-// of 2.1.0 may use another model of a type than 5.0's metadata, turned half round (FloorPlan2,
-// 15, 16 and 28's knives lie some 5 cm to one side of their pivot, where the 5.0 box lies
-// 4 cm to the other). Kept where kMinCalibrationSamples untouched samples gain kMinIouGain
-// mean bbox IoU with the horizontal pivot-to-centre offset mirrored. `report` gets the
-// fits as JSON.
-std::map<std::string, std::set<std::string>> calibrate_mirrored_pivots(
+// Per floor plan, the movable types whose model the scene's 2.1.0 objects turn further than
+// the type's turn: a scene may use another model of a type than 5.0's metadata (butter
+// knives of ten scenes lie half round from the others', their box on the other side of the
+// pivot). With kMinCalibrationSamples untouched samples, the quarter turn (1, 2 or 3) of
+// the reference about its pivot that gains kMinIouGain mean bbox IoU, for turn_movables.
+// `report` gets the fits as JSON.
+std::map<std::string, std::map<std::string, int>> calibrate_scene_turns(
     const std::map<std::string, const SceneAsset*>& assets,
     const std::vector<const Trajectory*>& trajectories, std::string* report);
-// Mirrors the horizontal pivot-to-centre offset of every movable reference of the types.
-void mirror_pivots(SceneAsset* asset, const std::set<std::string>& types);
 
 // Half extents with the two smaller ones scaled by `girth`.
 Vec3 slimmed(const Vec3& half_extents, double girth);
