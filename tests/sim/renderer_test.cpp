@@ -307,5 +307,18 @@ TEST_F(RendererTest, AHousePlantIsDrawnAsItsPotAndStem) {
   EXPECT_GT(f.instance_mask(2).count(), 500);
 }
 
+// A desk's box takes in its hutch: its working surface, a level below the box's top, is
+// drawn as a slab of its own.
+TEST_F(RendererTest, ASurfacesLowerLevelsAreDrawn) {
+  SceneAsset asset = test_scene();
+  asset.objects = {
+      box_object("Desk|+00.00|+00.00|+00.90", "Desk", Vec3(0.0, 0.9, 0.9), Vec3(0.6, 0.9, 0.3))};
+  asset.navigable = {{0, 0}};
+  const int top_only = render_from_start(asset, 45).instance_mask(1).count();
+  asset.objects[0].surface_levels = {0.8};
+  const RenderedFrame f = render_from_start(asset, 45);
+  EXPECT_GT(f.instance_mask(1).count(), top_only + 5000);
+}
+
 }  // namespace
 }  // namespace hlsm

@@ -36,6 +36,7 @@ SceneAsset full_asset() {
   a.objects[2].drop_points_by_type = {{"Apple", Vec3(-0.1, -0.7, 0.2)}, {"Mug", Vec3(0, 0, 0)}};
   a.objects[0].surface_drops = {{0.25, -1.5, 90, 45, "Apple", Vec3(0.1, 0.0, -1.0 / 3.0)},
                                 {-0.5, 0.75, 270, 30, "", Vec3(-0.2, 0.0, 0.05)}};
+  a.objects[0].surface_levels = {0.84, 1.0 / 3.0};
   MovableReference& m = a.movables[0];
   m.local_axes = yaw_rotation(-45.0);
   m.is_open = true;
@@ -88,6 +89,7 @@ TEST(SceneAsset, JsonRoundTripIsExact) {
     EXPECT_EQ(y.front, x.front) << x.object_id;
     EXPECT_EQ(y.drop_point, x.drop_point) << x.object_id;
     EXPECT_EQ(y.drop_points_by_type, x.drop_points_by_type) << x.object_id;
+    EXPECT_EQ(y.surface_levels, x.surface_levels) << x.object_id;
     ASSERT_EQ(y.surface_drops.size(), x.surface_drops.size()) << x.object_id;
     for (std::size_t k = 0; k < x.surface_drops.size(); ++k) {
       const SurfaceDrop& p = x.surface_drops[k];
@@ -243,6 +245,11 @@ TEST(SceneAsset, MistypedFieldsThrowNamingTheField) {
     json j = full;
     j["objects"][0].erase("surface_drops");
     data_error(j.dump(), "objects[0].surface_drops");
+  }
+  {
+    json j = full;
+    j["objects"][0]["surface_levels"][1] = "low";
+    data_error(j.dump(), "objects[0].surface_levels[1]");
   }
   {
     json j = full;

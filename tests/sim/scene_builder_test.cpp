@@ -152,6 +152,35 @@ TEST(SceneBuilder, WallsStandBehindWhereMovablesStart) {
   EXPECT_TRUE(beyond_walls(build_scene_asset(plan.sources), 1.65 + 0.1));
 }
 
+// A desk whose box takes in its hutch: where the scene's trajectories start ten or more
+// objects well below its top, and in nothing else, is a lower surface; what starts in a
+// drawer inside the desk's box is the drawer's.
+TEST(SceneBuilder, ADesksBoxKeepsTheLowerSurfaceItsObjectsRestOn) {
+  Plan plan({"Desk|+00.50|+00.00|+00.50"});
+  plan.sources.metadata.push_back(
+      furniture("Desk|+00.50|+00.00|+00.50", "Desk", Vec3(0.5, 0.0, 0.5), Vec3(0.6, 0.9, 0.3)));
+  MetadataObject drawer = furniture("Drawer|+00.50|+00.40|+00.50", "Drawer", Vec3(0.5, 0.35, 0.5),
+                                    Vec3(0.2, 0.05, 0.2));
+  drawer.flags.openable = true;
+  drawer.flags.receptacle = true;
+  plan.sources.metadata.push_back(drawer);
+  for (int k = 0; k < 12; ++k) {
+    ObjectPose on_desk;
+    on_desk.object_name = "Pen_" + std::to_string(k);
+    on_desk.position = {0.78 + 0.025 * k, 0.80 + 0.001 * k, 0.5};
+    plan.trajectory.scene.object_poses.push_back(on_desk);
+    ObjectPose in_drawer = on_desk;
+    in_drawer.position = {0.4 + 0.01 * k, 0.36, 0.5};
+    plan.trajectory.scene.object_poses.push_back(in_drawer);
+  }
+  const SceneAsset asset = build_scene_asset(plan.sources);
+  const StaticObject* desk = plan.find(asset, "Desk");
+  ASSERT_NE(desk, nullptr);
+  ASSERT_EQ(desk->surface_levels.size(), 1u);
+  EXPECT_NEAR(desk->surface_levels[0], 0.803, 1e-9);
+  EXPECT_TRUE(plan.find(asset, "Drawer")->surface_levels.empty());
+}
+
 // A corner window's metadata box spans both its walls and the room's corner between; it is
 // flattened to a panel against the face its id stands at. A thin window is left alone.
 TEST(SceneBuilder, ACornerWindowsBoxIsFlattenedAgainstItsWall) {

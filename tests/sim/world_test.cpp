@@ -430,6 +430,26 @@ TEST(WorldDropPoint, ASurfacesDropPointForThePoseAndTypeDecidesWhereThingsLand) 
   EXPECT_GT(std::abs(rule.x() - 0.3), 0.05);
 }
 
+// A surface whose box takes in a hutch above its top: what is put on it goes on the level
+// nearest the agent's height (0.9 m), the desk's working surface, not the hutch's top.
+TEST(WorldSurfaceLevels, PutsGoOnTheLevelNearestTheAgentsHeight) {
+  const auto put_knife = [](double box_top, const std::vector<double>& levels) {
+    SceneAsset asset = hlsm::testing::kitchen_asset();
+    OrientedBox& counter = asset.objects[0].box;
+    counter.half_extents.y() = box_top / 2.0;
+    counter.center.y() = box_top / 2.0;
+    asset.objects[0].surface_levels = levels;
+    World world(asset);
+    hlsm::testing::add_kitchen_movables(&world);
+    EXPECT_TRUE(world.step(Action::with_object(ActionType::kPickupObject, kKnife)).success);
+    EXPECT_TRUE(world.step(Action::with_object(ActionType::kPutObject, kCounter)).success);
+    return world.objects()[world.find(kKnife)].box.min_y();
+  };
+  EXPECT_NEAR(put_knife(0.9, {}), 0.9, 1e-9);
+  EXPECT_NEAR(put_knife(1.8, {0.85, 1.35}), 0.85, 1e-9);
+  EXPECT_NEAR(put_knife(1.0, {0.3}), 1.0, 1e-9);
+}
+
 TEST(WorldCamera, InViewIsStrictlyInsideTheImage) {
   const SceneAsset empty;
   World world(empty);

@@ -344,6 +344,12 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
         add_floor_cuts(slab, cuts, &cut);
       }
       add_slab(out, slab, cut, instance, cls);
+      // The lower surfaces its box takes in (a desk's, under its hutch).
+      for (double level : o.surface_levels) {
+        OrientedBox lower = slab;
+        lower.center.y() = level - thickness;
+        add_slab(out, lower, cut, instance, cls);
+      }
       return;
     }
     case Shape::kBasin:

@@ -228,7 +228,8 @@ std::string scene_asset_to_json(const SceneAsset& asset) {
                        {"hinge", vec(o.hinge)},
                        {"drop_point", o.drop_point ? vec(*o.drop_point) : json(nullptr)},
                        {"drop_points_by_type", typed_points_json(o.drop_points_by_type)},
-                       {"surface_drops", surface_drops_json(o.surface_drops)}});
+                       {"surface_drops", surface_drops_json(o.surface_drops)},
+                       {"surface_levels", o.surface_levels}});
   }
   json movables = json::array();
   for (const MovableReference& m : asset.movables) {
@@ -341,6 +342,13 @@ SceneAsset scene_asset_from_json(const std::string& text, const std::string& nam
       d.object_type = r.string(drops[k], "object_type", q);
       d.point = r.vec3(drops[k], "point", q);
       o.surface_drops.push_back(std::move(d));
+    }
+    const json& levels = r.array(j, "surface_levels", p);
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+      if (!levels[k].is_number()) {
+        r.fail(p + ".surface_levels[" + std::to_string(k) + "]", "expected a number");
+      }
+      o.surface_levels.push_back(levels[k].get<double>());
     }
     asset.objects.push_back(std::move(o));
   }

@@ -76,6 +76,9 @@ struct StaticObject {
   std::map<std::string, Vec3> drop_points_by_type;
   // For surfaces, where objects put from a given pose come to rest (see SurfaceDrop).
   std::vector<SurfaceDrop> surface_drops;
+  // For surfaces whose box takes in more than their top (a desk's hutch, a TV stand's
+  // lower shelf): the heights (world y) of the lower surfaces objects rest on.
+  std::vector<double> surface_levels;
 };
 
 // How a sliceable object's slices lie: the k-th (from 1) is centred at (first + (k - 1) *
@@ -110,7 +113,7 @@ struct WallSegment {
 };
 
 struct SceneAsset {
-  static constexpr int kFormatVersion = 5;
+  static constexpr int kFormatVersion = 6;
 
   std::string floor_plan;
   int scene_num = 0;

@@ -440,6 +440,51 @@ void raise_lofts(std::vector<StaticObject>* objects) {
   }
 }
 
+// A desk's box takes in its hutch, a TV stand's its lower shelf: what starts inside such a
+// surface's box well below its top, and in no other object there (a drawer, a shelf),
+// rests on a lower surface. Where kMinLevelPoses distinct start positions of the scene's
+// trajectories rest within kLevelSpread of each other, at least kMinBelowTop below the top,
+// the lower quartile of their heights is a surface level (FloorPlan310's desk: 139 poses at
+// 0.84 m under a box top at 1.77 m).
+constexpr int kMinLevelPoses = 10;
+constexpr double kMinBelowTop = 0.15;
+constexpr double kLevelSpread = 0.05;
+
+void find_surface_levels(std::vector<StaticObject>* objects,
+                         const std::vector<Vec3>& movable_positions) {
+  for (StaticObject& o : *objects) {
+    if (!is_surface_type(o.object_type) || o.object_type == "Shelf" || !o.box.upright()) {
+      continue;
+    }
+    std::vector<double> heights;
+    for (const Vec3& p : movable_positions) {
+      const Vec3 local = o.box.to_local(p);
+      if (std::abs(local.x()) > o.box.half_extents.x() ||
+          std::abs(local.z()) > o.box.half_extents.z() || p.y() < o.box.min_y() + 0.05 ||
+          p.y() > o.box.max_y() - kMinBelowTop) {
+        continue;
+      }
+      const bool in_other =
+          std::any_of(objects->begin(), objects->end(),
+                      [&](const StaticObject& q) { return &q != &o && q.box.contains(p, 0.02); });
+      if (!in_other) {
+        heights.push_back(p.y());
+      }
+    }
+    std::sort(heights.begin(), heights.end());
+    for (std::size_t i = 0; i < heights.size();) {
+      std::size_t j = i;
+      while (j < heights.size() && heights[j] - heights[i] <= kLevelSpread) {
+        ++j;
+      }
+      if (static_cast<int>(j - i) >= kMinLevelPoses) {
+        o.surface_levels.push_back(heights[i + (j - i) / 4]);
+      }
+      i = j;
+    }
+  }
+}
+
 void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_positions,
                    std::vector<WallSegment>* walls) {
   // Inside = navigable cells, every cell under an object of the room (counters hang over
@@ -815,6 +860,21 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     o.hinge = offset > 0.05 ? Vec3(-across) : across;
   }
 
+  // Where the scene's trajectories start their movable objects (distinct positions).
+  std::set<std::array<long long, 3>> seen;
+  std::vector<Vec3> movable_positions;
+  for (const Trajectory* t : s.trajectories) {
+    for (const ObjectPose& p : t->scene.object_poses) {
+      const std::array<long long, 3> key = {std::llround(p.position.x * 1000.0),
+                                            std::llround(p.position.y * 1000.0),
+                                            std::llround(p.position.z * 1000.0)};
+      if (seen.insert(key).second) {
+        movable_positions.emplace_back(p.position.x, p.position.y, p.position.z);
+      }
+    }
+  }
+  // (Before shelves become their boards: what stands on a shelf is in its box.)
+  find_surface_levels(&asset.objects, movable_positions);
   for (StaticObject& o : asset.objects) {
     flatten_against_wall(&o);
     shelf_board(&o);
@@ -822,12 +882,6 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   clip_basins(&asset.objects);
   clear_basins(&asset.objects);
   raise_lofts(&asset.objects);
-  std::vector<Vec3> movable_positions;
-  for (const Trajectory* t : s.trajectories) {
-    for (const ObjectPose& p : t->scene.object_poses) {
-      movable_positions.emplace_back(p.position.x, p.position.y, p.position.z);
-    }
-  }
   compute_walls(asset, movable_positions, &asset.walls);
   return asset;
 }

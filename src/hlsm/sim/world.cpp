@@ -124,6 +124,7 @@ World::World(const SceneAsset& asset) {
     o.drop_point = s.drop_point;
     o.drop_points_by_type = s.drop_points_by_type;
     o.surface_drops = s.surface_drops;
+    o.surface_levels = s.surface_levels;
     add_object(std::move(o));
   }
   for (const auto& c : asset.navigable) {
@@ -478,9 +479,19 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
   double low = 0.0;
   double high = 0.0;
   switch (mode) {
-    case Placement::kOn:
-      low = high = local.y() = r.half_extents.y() + half.y();
+    case Placement::kOn: {
+      // On its top or, where its box takes in lower surfaces (a desk's hutch), on the one
+      // nearest the agent's height, where an arm puts things.
+      double top = r.half_extents.y();
+      for (double level : objects_[receptacle].surface_levels) {
+        const double y = level - r.center.y();
+        if (std::abs(level - agent_.y) < std::abs(top + r.center.y() - agent_.y)) {
+          top = y;
+        }
+      }
+      low = high = local.y() = top + half.y();
       break;
+    }
     case Placement::kBowl:
       // What is put in a basin (a sink, a bowl, a pot) comes to rest at its bottom, in the
       // middle, not against the rim nearest the agent where the rim would hide it.

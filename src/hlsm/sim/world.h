@@ -54,6 +54,7 @@ struct SimObject {
   std::optional<Vec3> drop_point;  // where what is put in comes to rest (box frame)
   std::map<std::string, Vec3> drop_points_by_type;  // as StaticObject
   std::vector<SurfaceDrop> surface_drops;           // as StaticObject
+  std::vector<double> surface_levels;               // as StaticObject
   std::optional<SliceRow> slice_row;                // as MovableReference::slice_row
   int parent = -1;                                  // index of the receptacle it is in or on
 };
