@@ -358,6 +358,11 @@ TEST_F(WorldTest, WhatIsPutInAFridgeSitsOnAShelfBelowTheAgentInView) {
   EXPECT_TRUE(world_.in_camera_view(a.center));
 }
 
+TEST_F(WorldTest, WhatIsPutInACabinetRestsOnItsBottom) {
+  put_apple_into(kCabinet, 180);
+  EXPECT_NEAR(object(kApple).box.min_y(), object(kCabinet).box.min_y(), 1e-9);
+}
+
 // Where `id` comes to rest (its bottom centre, in the microwave's box frame) when put in
 // the open microwave whose calibration `calibrate` sets.
 Vec3 rest_in_microwave(const std::string& id, const std::function<void(StaticObject*)>& calibrate) {

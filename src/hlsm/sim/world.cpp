@@ -502,15 +502,17 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
     case Placement::kIn: {
       // Inside containers ALFRED's recorded frames show objects in the middle (the median
       // over train's bboxes is within 1 cm of the box centre, horizontally), on the floor a
-      // Microwave's box sets 0.10 m above its bottom, and in a fridge on a shelf about
-      // kShelfBelowAgent under the agent's height.
+      // Microwave's box sets 0.10 m above its bottom, in a fridge on a shelf about
+      // kShelfBelowAgent under the agent's height, and elsewhere (a garbage can, a drawer,
+      // a cabinet) at the bottom: FloorPlan419's spray bottle stood halfway up its can.
       local.x() = 0.0;
       local.z() = 0.0;
       const bool microwave = objects_[receptacle].type == "Microwave";
+      const bool fridge = objects_[receptacle].type == "Fridge";
       low = -r.half_extents.y() + (microwave ? kMicrowaveFloor : 0.0) + half.y();
       high = std::max(low, r.half_extents.y() - half.y());
       local.y() =
-          std::clamp(microwave ? low : agent_local.y() - kShelfBelowAgent + half.y(), low, high);
+          fridge ? std::clamp(agent_local.y() - kShelfBelowAgent + half.y(), low, high) : low;
       break;
     }
   }
