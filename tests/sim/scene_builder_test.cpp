@@ -181,6 +181,26 @@ TEST(SceneBuilder, ADesksBoxKeepsTheLowerSurfaceItsObjectsRestOn) {
   EXPECT_TRUE(plan.find(asset, "Drawer")->surface_levels.empty());
 }
 
+// A cabinet door turns on the edge its pivot (the id's position) lies at, whatever side the
+// agent opens it from; a pivot near the middle leaves the agent-side rule.
+TEST(SceneBuilder, ACabinetDoorIsHingedAtItsPivot) {
+  const auto hinge_of = [](const std::string& id, const Vec3& pivot) {
+    Plan plan({id});
+    MetadataObject cabinet = furniture(id, "Cabinet", pivot, Vec3(0.24, 0.34, 0.02));
+    cabinet.box.center.x() = -1.294;
+    cabinet.flags.openable = true;
+    cabinet.flags.receptacle = true;
+    plan.sources.metadata.push_back(cabinet);
+    plan.sources.layout.openable[id] = OpenablePose{-0.75, -0.5, 180, 30};
+    const SceneAsset asset = build_scene_asset(plan.sources);
+    return plan.find(asset, "Cabinet")->hinge;
+  };
+  EXPECT_TRUE(hinge_of("Cabinet|-01.05|+00.00|-01.33", Vec3(-1.053, 0.0, -1.334))
+                  .isApprox(Vec3(1.0, 0.0, 0.0)));
+  EXPECT_TRUE(hinge_of("Cabinet|-01.29|+00.00|-01.33", Vec3(-1.294, 0.0, -1.334))
+                  .isApprox(Vec3(-1.0, 0.0, 0.0)));
+}
+
 // A corner window's metadata box spans both its walls and the room's corner between; it is
 // flattened to a panel against the face its id stands at. A thin window is left alone.
 TEST(SceneBuilder, ACornerWindowsBoxIsFlattenedAgainstItsWall) {

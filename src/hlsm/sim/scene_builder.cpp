@@ -440,6 +440,27 @@ void raise_lofts(std::vector<StaticObject>* objects) {
   }
 }
 
+// A door's pivot, the position its id gives, is its hinge: where it lies out at one side
+// of the box (at least kHingeSide of the half width from the centre), the door turns on
+// that edge (FloorPlan407's vanity: the inner door of each pair opened over its neighbour,
+// where the agent-side rule put the hinge; 200 of 517 cabinets change side).
+constexpr double kHingeSide = 0.5;
+
+void hinge_at_pivots(std::vector<StaticObject>* objects) {
+  for (StaticObject& o : *objects) {
+    const auto id = try_parse_object_id(o.object_id);
+    if (o.hinge.isZero() || o.front.isZero() || !id) {
+      continue;
+    }
+    const Vec3 across = Vec3::UnitY().cross(o.front).normalized();
+    const double width = (o.box.axes.transpose() * across).cwiseAbs().dot(o.box.half_extents);
+    const double side = (Vec3(id->x, o.box.center.y(), id->z) - o.box.center).dot(across);
+    if (std::abs(side) >= kHingeSide * width) {
+      o.hinge = side > 0.0 ? across : Vec3(-across);
+    }
+  }
+}
+
 // A desk's box takes in its hutch, a TV stand's its lower shelf: what starts inside such a
 // surface's box well below its top, and in no other object there (a drawer, a shelf),
 // rests on a lower surface. Where kMinLevelPoses distinct start positions of the scene's
@@ -875,6 +896,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   }
   // (Before shelves become their boards: what stands on a shelf is in its box.)
   find_surface_levels(&asset.objects, movable_positions);
+  hinge_at_pivots(&asset.objects);
   for (StaticObject& o : asset.objects) {
     flatten_against_wall(&o);
     shelf_board(&o);
