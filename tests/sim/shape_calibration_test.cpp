@@ -87,6 +87,15 @@ TEST(MoveMovables, SlimsTheTwoSmallerHalfExtents) {
   EXPECT_TRUE(asset.movables[0].half_extents.isApprox(Vec3(0.12, 0.005, 0.01)));
 }
 
+TEST(LoweredTop, KeepsTheBottomAndTakesTheShareOffTheTop) {
+  const OrientedBox box = OrientedBox::axis_aligned(Vec3(0.0, 0.8, 0.0), Vec3(0.2, 0.1, 0.3));
+  const OrientedBox low = lowered_top(box, 0.8);
+  EXPECT_NEAR(low.min_y(), 0.7, 1e-12);
+  EXPECT_NEAR(low.max_y(), 0.74, 1e-12);
+  EXPECT_EQ(low.half_extents.x(), 0.2);
+  EXPECT_EQ(low.half_extents.z(), 0.3);
+}
+
 // On the real data: the built library's calibration turns butter knives a quarter, and
 // the turn makes their boxes match ALFRED's bboxes far better; fitted slice rows put the
 // slice the expert picks nearest its recorded bbox far more often.
@@ -105,6 +114,15 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   const auto iou = knife.at("mean_bbox_iou_by_quarter_turn").get<std::vector<double>>();
   EXPECT_GT(knife.at("mean_bbox_iou_turned_and_moved").get<double>(), iou[0] + 0.3);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Microwave").at("samples").get<int>(), 100);
+  // Basins' walls are lowered to where the recorded bboxes show their masks end.
+  for (const char* type : {"SinkBasin", "BathtubBasin"}) {
+    const auto& rim = calibration.at("basin_rims").at(type);
+    EXPECT_GE(rim.at("samples").get<int>(), 100) << type;
+    EXPECT_GT(rim.at("lowered").get<double>(), 0.5) << type;
+    EXPECT_GT(rim.at("mean_bbox_iou").get<double>(),
+              rim.at("mean_bbox_iou_before").get<double>() + 0.1)
+        << type;
+  }
   // Some scenes' butter knives lie half round from the others', and gain from the turn.
   int turned = 0;
   for (const auto& [plan, types] : calibration.at("scene_turns").items()) {

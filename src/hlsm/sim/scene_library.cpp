@@ -1,7 +1,6 @@
 #include "hlsm/sim/scene_library.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
 
@@ -21,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 58;
+constexpr int kBuilderVersion = 63;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -151,6 +150,17 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
   for (SceneAsset& asset : assets) {
     if (const auto t = scene_turns.find(asset.floor_plan); t != scene_turns.end()) {
       turn_movables(&asset, t->second);
+    }
+  }
+  // Basins' walls as low as the recorded bboxes show them (before the drop points, which
+  // are kept in the basins' frames).
+  calibration.basin_rims = calibrate_basin_rims(by_name, calibration_set);
+  for (SceneAsset& asset : assets) {
+    for (StaticObject& o : asset.objects) {
+      if (const auto r = calibration.basin_rims.find(o.object_type);
+          r != calibration.basin_rims.end() && r->second.lowered > 0.0) {
+        o.box = lowered_top(o.box, r->second.lowered);
+      }
     }
   }
   const auto slices = calibrate_slice_rows(by_name, calibration_set);

@@ -127,6 +127,13 @@ std::string ShapeCalibration::to_json() const {
     }
     return j;
   };
+  nlohmann::json rims = nlohmann::json::object();
+  for (const auto& [type, rim] : basin_rims) {
+    rims[type] = {{"samples", rim.samples},
+                  {"mean_bbox_iou_before", rim.mean_iou_before},
+                  {"mean_bbox_iou", rim.mean_iou},
+                  {"lowered", rim.lowered}};
+  }
   return nlohmann::json{{"movable_shapes", types},
                         {"untouched_bbox_iou", fits(untouched)},
                         {"placed_bbox_iou", fits(placed)},
@@ -140,6 +147,7 @@ std::string ShapeCalibration::to_json() const {
                         {"surface_drops", surface_drops},
                         {"scene_turns", scene_turns.empty() ? nlohmann::json::object()
                                                             : nlohmann::json::parse(scene_turns)},
+                        {"basin_rims", rims},
                         {"slice_rows", slice_rows.empty() ? nlohmann::json::object()
                                                           : nlohmann::json::parse(slice_rows)},
                         {"min_samples", kMinCalibrationSamples},
@@ -820,6 +828,67 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
     fit.mean_iou_moved = fit.moved() ? best_iou : unmoved;
   }
   return calibration;
+}
+
+std::map<std::string, BasinRim> calibrate_basin_rims(
+    const std::map<std::string, const SceneAsset*>& assets,
+    const std::vector<const Trajectory*>& trajectories) {
+  // Every interaction with a basin: the basin's box, the agent and the recorded bbox.
+  struct Sample {
+    OrientedBox box;
+    AgentState agent;
+    AlfredBbox bbox;
+  };
+  std::map<std::string, std::vector<Sample>> samples;
+  for (const Trajectory* t : trajectories) {
+    const auto it = assets.find(t->scene.floor_plan);
+    if (it == assets.end() || !t->has_plan()) {
+      continue;
+    }
+    World world = make_episode_world(*it->second, *t);
+    for (const LowAction& low : t->low_actions) {
+      const Action action = expert_action(low);
+      const int target = world.find(low.interaction ? action.object_id : std::string());
+      if (target >= 0 && is_basin_type(world.objects()[target].type) &&
+          world.objects()[target].box.upright()) {
+        samples[world.objects()[target].type].push_back(
+            {world.objects()[target].box, world.agent(), low.interaction->bbox});
+      }
+      world.step(action);
+    }
+  }
+  std::map<std::string, BasinRim> out;
+  for (const auto& [type, of_type] : samples) {
+    const auto mean_iou = [&](double lowered) {
+      double sum = 0.0;
+      for (const Sample& x : of_type) {
+        sum += std::max(0.0, projected_bbox_iou(lowered_top(x.box, lowered), x.agent, x.bbox));
+      }
+      return sum / static_cast<double>(of_type.size());
+    };
+    BasinRim rim;
+    rim.samples = static_cast<int>(of_type.size());
+    rim.mean_iou_before = rim.mean_iou = mean_iou(0.0);
+    for (int k = 1; k <= kMaxRimSteps; ++k) {
+      if (const double iou = mean_iou(k * kRimStep); iou > rim.mean_iou) {
+        rim.mean_iou = iou;
+        rim.lowered = k * kRimStep;
+      }
+    }
+    if (rim.samples < kMinCalibrationSamples || rim.mean_iou < rim.mean_iou_before + kMinLiftGain) {
+      rim.lowered = 0.0;
+    }
+    out[type] = rim;
+  }
+  return out;
+}
+
+OrientedBox lowered_top(const OrientedBox& box, double share) {
+  OrientedBox b = box;
+  const double cut = share * box.half_extents.y();
+  b.half_extents.y() -= cut;
+  b.center -= box.axes.col(1) * cut;
+  return b;
 }
 
 std::map<std::string, std::map<std::string, int>> calibrate_scene_turns(

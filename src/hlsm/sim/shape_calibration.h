@@ -39,6 +39,19 @@ struct BboxFit {
   double mean_iou = 0.0;
 };
 
+// How far each basin type's walls stand: a sink's or bathtub's basin box reaches up to its
+// rim, where the real basin's sides slope and show more of the bottom. Fitted on the
+// recorded bboxes of every interaction with a basin: the share of its box's height taken
+// off its top (in kRimStep steps up to kMaxRimSteps) that best matches them, kept where it
+// gains kMinLiftGain mean bbox IoU over kMinCalibrationSamples samples.
+inline constexpr double kRimStep = 0.05;
+inline constexpr int kMaxRimSteps = 19;
+struct BasinRim {
+  int samples = 0;
+  double mean_iou_before = 0.0;
+  double mean_iou = 0.0;
+  double lowered = 0.0;  // share of the box's height taken off its top
+};
 struct ShapeCalibration {
   std::map<std::string, ShapeFit> by_type;
   // How well the calibrated shapes match: bbox IoU of untouched movables by type, and of
@@ -55,6 +68,7 @@ struct ShapeCalibration {
   int surface_drops = 0;      // drop points on surfaces, for a pose and an object type
   std::string slice_rows;     // slice_fits_json of the slice row fit
   std::string scene_turns;    // calibrate_scene_turns' report
+  std::map<std::string, BasinRim> basin_rims;  // by basin type
 
   // Quarter turns, and moves, per type: only those that change something.
   std::map<std::string, int> turns() const;
@@ -80,6 +94,12 @@ void turn_movables(SceneAsset* asset, const std::map<std::string, int>& quarter_
 // types by `reach`, raises its box by `lift` and slims it by `girth` ({reach, lift, girth}
 // per type).
 void move_movables(SceneAsset* asset, const std::map<std::string, std::array<double, 3>>& moves);
+
+std::map<std::string, BasinRim> calibrate_basin_rims(
+    const std::map<std::string, const SceneAsset*>& assets,
+    const std::vector<const Trajectory*>& trajectories);
+// `box` with `share` of its height taken off its top.
+OrientedBox lowered_top(const OrientedBox& box, double share);
 
 // Per floor plan, the movable types whose model the scene's 2.1.0 objects turn further than
 // the type's turn: a scene may use another model of a type than 5.0's metadata (butter
