@@ -164,6 +164,10 @@ TEST(SceneBuilder, ADesksBoxKeepsTheLowerSurfaceItsObjectsRestOn) {
   drawer.flags.openable = true;
   drawer.flags.receptacle = true;
   plan.sources.metadata.push_back(drawer);
+  MetadataObject pen =
+      furniture("Pen|+02.00|+00.00|+02.00", "Pen", Vec3(2.0, 0.0, 2.0), Vec3(0.005, 0.005, 0.07));
+  pen.flags.pickupable = true;
+  plan.sources.metadata.push_back(pen);
   for (int k = 0; k < 12; ++k) {
     ObjectPose on_desk;
     on_desk.object_name = "Pen_" + std::to_string(k);
@@ -177,7 +181,8 @@ TEST(SceneBuilder, ADesksBoxKeepsTheLowerSurfaceItsObjectsRestOn) {
   const StaticObject* desk = plan.find(asset, "Desk");
   ASSERT_NE(desk, nullptr);
   ASSERT_EQ(desk->surface_levels.size(), 1u);
-  EXPECT_NEAR(desk->surface_levels[0], 0.803, 1e-9);
+  // 1 cm under the lowest pen's bottom.
+  EXPECT_NEAR(desk->surface_levels[0], 0.79, 1e-9);
   EXPECT_TRUE(plan.find(asset, "Drawer")->surface_levels.empty());
 }
 

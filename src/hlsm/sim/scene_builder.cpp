@@ -463,22 +463,25 @@ void hinge_at_pivots(std::vector<StaticObject>* objects) {
 
 // A desk's box takes in its hutch, a TV stand's its lower shelf: what starts inside such a
 // surface's box well below its top, and in no other object there (a drawer, a shelf),
-// rests on a lower surface. Where kMinLevelPoses distinct start positions of the scene's
-// trajectories rest within kLevelSpread of each other, at least kMinBelowTop below the top,
-// the lower quartile of their heights is a surface level (FloorPlan310's desk: 139 poses at
-// 0.84 m under a box top at 1.77 m).
+// rests on a lower surface. Where the bottoms of kMinLevelPoses distinct starts of the
+// scene's trajectories lie within kLevelSpread of each other, at least kMinBelowTop below
+// the top, a surface level lies kLevelGap under the lowest of them (FloorPlan310's desk:
+// 139 starts at 0.84 m under a box top at 1.77 m). `starts` are the starts' pivots with the height
+// of their box's bottom.
 constexpr int kMinLevelPoses = 10;
 constexpr double kMinBelowTop = 0.15;
 constexpr double kLevelSpread = 0.05;
+// The level lies this far below the lowest bottom: the calibration moves the movables'
+// boxes by a few millimetres, and a thin pencil must not sink into the slab.
+constexpr double kLevelGap = 0.01;
 
-void find_surface_levels(std::vector<StaticObject>* objects,
-                         const std::vector<Vec3>& movable_positions) {
+void find_surface_levels(std::vector<StaticObject>* objects, const std::vector<Vec3>& starts) {
   for (StaticObject& o : *objects) {
     if (!is_surface_type(o.object_type) || o.object_type == "Shelf" || !o.box.upright()) {
       continue;
     }
     std::vector<double> heights;
-    for (const Vec3& p : movable_positions) {
+    for (const Vec3& p : starts) {
       const Vec3 local = o.box.to_local(p);
       if (std::abs(local.x()) > o.box.half_extents.x() ||
           std::abs(local.z()) > o.box.half_extents.z() || p.y() < o.box.min_y() + 0.05 ||
@@ -499,7 +502,7 @@ void find_surface_levels(std::vector<StaticObject>* objects,
         ++j;
       }
       if (static_cast<int>(j - i) >= kMinLevelPoses) {
-        o.surface_levels.push_back(heights[i + (j - i) / 4]);
+        o.surface_levels.push_back(heights[i] - kLevelGap);
       }
       i = j;
     }
@@ -881,21 +884,41 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     o.hinge = offset > 0.05 ? Vec3(-across) : across;
   }
 
-  // Where the scene's trajectories start their movable objects (distinct positions).
+  // Where the scene's trajectories start their movable objects (distinct positions), and
+  // the bottoms of their boxes there (the shape of the nearest metadata object of the type).
   std::set<std::array<long long, 3>> seen;
   std::vector<Vec3> movable_positions;
+  std::vector<Vec3> movable_bottoms;
   for (const Trajectory* t : s.trajectories) {
     for (const ObjectPose& p : t->scene.object_poses) {
       const std::array<long long, 3> key = {std::llround(p.position.x * 1000.0),
                                             std::llround(p.position.y * 1000.0),
                                             std::llround(p.position.z * 1000.0)};
-      if (seen.insert(key).second) {
-        movable_positions.emplace_back(p.position.x, p.position.y, p.position.z);
+      if (!seen.insert(key).second) {
+        continue;
+      }
+      const Vec3 at(p.position.x, p.position.y, p.position.z);
+      movable_positions.push_back(at);
+      const MovableReference* ref = nullptr;
+      for (const MovableReference& m : asset.movables) {
+        if (m.object_type == p.object_type() &&
+            (ref == nullptr ||
+             (m.position - at).squaredNorm() < (ref->position - at).squaredNorm())) {
+          ref = &m;
+        }
+      }
+      if (ref != nullptr) {
+        OrientedBox box;
+        const Mat3 rotation = euler_rotation(Vec3(p.rotation.x, p.rotation.y, p.rotation.z));
+        box.center = at + rotation * ref->pivot_to_center;
+        box.axes = rotation * ref->local_axes;
+        box.half_extents = ref->half_extents;
+        movable_bottoms.emplace_back(at.x(), box.min_y(), at.z());
       }
     }
   }
   // (Before shelves become their boards: what stands on a shelf is in its box.)
-  find_surface_levels(&asset.objects, movable_positions);
+  find_surface_levels(&asset.objects, movable_bottoms);
   hinge_at_pivots(&asset.objects);
   for (StaticObject& o : asset.objects) {
     flatten_against_wall(&o);
