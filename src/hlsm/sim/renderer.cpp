@@ -105,8 +105,11 @@ void add_cut(const OrientedBox& slab, const std::vector<Vec3>& corners, std::vec
 // What a counter's or table's slab is cut around.
 struct SlabCuts {
   std::vector<OrientedBox> basins;  // sinks set in a counter; what stands where its box reaches
-  std::vector<OrientedBox> bases;   // closed cabinets and drawers, which counters stand on
+  std::vector<OrientedBox>
+      bases;  // the scene's closed cabinets and drawers, which counters stand on
   std::vector<std::array<int, 2>> navigable;  // sorted
+  // The floor cuts of each static slab, by object id: they depend on the scene alone.
+  mutable std::map<std::string, std::vector<Rect>> floor_cuts;
 };
 
 // How far a counter top reaches out over the fronts of the cabinets it stands on.
@@ -341,7 +344,13 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
         }
       }
       if (o.is_static) {
-        add_floor_cuts(slab, cuts, &cut);
+        auto it = cuts.floor_cuts.find(o.id);
+        if (it == cuts.floor_cuts.end()) {
+          std::vector<Rect> floor;
+          add_floor_cuts(slab, cuts, &floor);
+          it = cuts.floor_cuts.emplace(o.id, std::move(floor)).first;
+        }
+        cut.insert(cut.end(), it->second.begin(), it->second.end());
       }
       add_slab(out, slab, cut, instance, cls);
       // The lower surfaces its box takes in (a desk's, under its hutch).
@@ -459,6 +468,13 @@ class GlRenderer : public Renderer {
     room_.clear();
     cuts_.navigable = asset.navigable;
     std::sort(cuts_.navigable.begin(), cuts_.navigable.end());
+    cuts_.bases.clear();
+    for (const StaticObject& o : asset.objects) {
+      if (!o.is_open && (o.object_type == "Cabinet" || o.object_type == "Drawer")) {
+        cuts_.bases.push_back(o.box);
+      }
+    }
+    cuts_.floor_cuts.clear();
     const double floor = asset.floor_y;
     const double ceiling = asset.ceiling_y;
     floor_y_ = floor;
@@ -523,7 +539,6 @@ class GlRenderer : public Renderer {
     // tables standing where an L-shaped counter's box reaches.
     SlabCuts& cuts = cuts_;
     cuts.basins.clear();
-    cuts.bases.clear();
     std::vector<Vec3> water;  // basins' centres, for faucets
     std::vector<OrientedBox> surfaces;
     for (const SimObject& o : objects) {
@@ -533,9 +548,6 @@ class GlRenderer : public Renderer {
       if (o.type == "SinkBasin" || o.type == "Sink" || o.type == "Fridge" ||
           o.type == "GarbageCan" || o.type == "SideTable" || o.type == "DiningTable") {
         cuts.basins.push_back(o.box);
-      }
-      if (o.is_static && !o.is_open && (o.type == "Cabinet" || o.type == "Drawer")) {
-        cuts.bases.push_back(o.box);
       }
       if (is_basin_type(o.type)) {
         water.push_back(o.box.center);
