@@ -1,6 +1,7 @@
 #include "hlsm/sim/scene_library.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
 

@@ -271,7 +271,9 @@ std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentSta
   if (cut[0] + cut[1] + cut[2] + cut[3] > 1) {
     return std::nullopt;
   }
-  const auto [u, v] = bbox_centre(b);
+  const std::array<double, 2> centre = bbox_centre(b);
+  const double u = centre[0];
+  const double v = centre[1];
   std::vector<std::array<double, 2>> centres = {{u, v}};
   // The range of the centre's column or row: from the uncut edge out past the border.
   const auto beyond = [&](double from, double to, bool column) {
@@ -858,7 +860,8 @@ std::map<std::string, BasinRim> calibrate_basin_rims(
     }
   }
   std::map<std::string, BasinRim> out;
-  for (const auto& [type, of_type] : samples) {
+  for (const auto& entry : samples) {
+    const std::vector<Sample>& of_type = entry.second;
     const auto mean_iou = [&](double lowered) {
       double sum = 0.0;
       for (const Sample& x : of_type) {
@@ -878,7 +881,7 @@ std::map<std::string, BasinRim> calibrate_basin_rims(
     if (rim.samples < kMinCalibrationSamples || rim.mean_iou < rim.mean_iou_before + kMinLiftGain) {
       rim.lowered = 0.0;
     }
-    out[type] = rim;
+    out[entry.first] = rim;
   }
   return out;
 }
@@ -906,7 +909,9 @@ std::map<std::string, std::map<std::string, int>> calibrate_scene_turns(
   std::map<std::string, std::map<std::string, int>> out;
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [plan, by_type] : grouped) {
-    for (const auto& [type, samples] : by_type) {
+    for (const auto& entry : by_type) {
+      const std::string& type = entry.first;
+      const std::vector<UntouchedSample>& samples = entry.second;
       if (static_cast<int>(samples.size()) < kMinCalibrationSamples) {
         continue;
       }
