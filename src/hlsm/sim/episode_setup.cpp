@@ -198,6 +198,14 @@ const MovableReference* nearest_movable(const SceneAsset& asset, const std::stri
   return ref;
 }
 
+OrientedBox posed_box(const MovableReference& ref, const Vec3& position, const Mat3& rotation) {
+  OrientedBox box;
+  box.half_extents = ref.half_extents;
+  box.axes = rotation * ref.local_axes;
+  box.center = position + rotation * ref.pivot_to_center;
+  return box;
+}
+
 World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
   if (t.scene.floor_plan != asset.floor_plan) {
     throw Error("trajectory " + t.path.string() + " is in " + t.scene.floor_plan +
@@ -221,9 +229,7 @@ World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
       o.is_open = ref->is_open;
       o.is_toggled = ref->is_toggled;
       o.slice_row = ref->slice_row;
-      o.box.half_extents = ref->half_extents;
-      o.box.axes = rotation * ref->local_axes;
-      o.box.center = position + rotation * ref->pivot_to_center;
+      o.box = posed_box(*ref, position, rotation);
     } else {
       o.flags = default_flags(type);
       o.box = OrientedBox::axis_aligned(position + Vec3(0, 0.05, 0), Vec3(0.05, 0.05, 0.05));

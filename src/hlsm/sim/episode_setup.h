@@ -14,6 +14,9 @@ namespace hlsm {
 const MovableReference* nearest_movable(const SceneAsset& asset, const std::string& type,
                                         const Vec3& position);
 
+// The box of `ref`'s shape posed at `position` with `rotation` (the pose's frame).
+OrientedBox posed_box(const MovableReference& ref, const Vec3& position, const Mat3& rotation);
+
 // Throws hlsm::Error if the trajectory is not of the asset's floor plan.
 World make_episode_world(const SceneAsset& asset, const Trajectory& trajectory);
 

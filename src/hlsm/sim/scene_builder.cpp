@@ -15,6 +15,7 @@
 #include "hlsm/core/frames.h"
 #include "hlsm/core/object_id.h"
 #include "hlsm/core/paths.h"
+#include "hlsm/sim/episode_setup.h"
 #include "hlsm/sim/receptacle_rules.h"
 
 namespace hlsm {
@@ -440,25 +441,25 @@ void raise_lofts(std::vector<StaticObject>* objects) {
   }
 }
 
-// A door's pivot, the position its id gives, is its hinge: where it lies out at one side
-// of the box (at least kHingeSide of the half width from the centre), the door turns on
-// that edge (FloorPlan407's vanity: the inner door of each pair opened over its neighbour,
-// where the agent-side rule put the hinge; 200 of 517 cabinets change side).
+// The edge a door turns on, along its front. Its pivot, the position its id gives, is its
+// hinge where it lies out at one side of the box (at least kHingeSide of the half width
+// from the centre: FloorPlan407's inner vanity doors opened over their neighbours; 200 of
+// 517 cabinets take this side). Else the agent stands clear of the door's swing: the
+// hinge is on the side of the front away from `toward`, where it stands to open it (left
+// of the front, seen from outside, if it stands centred).
 constexpr double kHingeSide = 0.5;
 
-void hinge_at_pivots(std::vector<StaticObject>* objects) {
-  for (StaticObject& o : *objects) {
-    const auto id = try_parse_object_id(o.object_id);
-    if (o.hinge.isZero() || o.front.isZero() || !id) {
-      continue;
-    }
-    const Vec3 across = Vec3::UnitY().cross(o.front).normalized();
+Vec3 door_hinge(const StaticObject& o, const Vec3& toward) {
+  const Vec3 across = Vec3::UnitY().cross(o.front).normalized();  // left, seen from outside
+  if (const auto id = try_parse_object_id(o.object_id); id && !o.front.isZero()) {
     const double width = (o.box.axes.transpose() * across).cwiseAbs().dot(o.box.half_extents);
     const double side = (Vec3(id->x, o.box.center.y(), id->z) - o.box.center).dot(across);
     if (std::abs(side) >= kHingeSide * width) {
-      o.hinge = side > 0.0 ? across : Vec3(-across);
+      return side > 0.0 ? across : Vec3(-across);
     }
   }
+  const double offset = (toward - o.box.center).dot(across);
+  return offset > 0.05 ? Vec3(-across) : across;
 }
 
 // A desk's box takes in its hutch, a TV stand's its lower shelf: what starts inside such a
@@ -877,11 +878,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
       }
     }
     o.front = facing_axis(o.box, toward, asset.navigable);
-    // The agent stands clear of the door's swing: the hinge is on the side of the front
-    // away from where it stands (left of the front, seen from outside, if centred).
-    const Vec3 across = Vec3::UnitY().cross(o.front).normalized();  // left, seen from outside
-    const double offset = (toward - o.box.center).dot(across);
-    o.hinge = offset > 0.05 ? Vec3(-across) : across;
+    o.hinge = door_hinge(o, toward);
   }
 
   // Where the scene's trajectories start their movable objects (distinct positions), and
@@ -899,27 +896,14 @@ SceneAsset build_scene_asset(const SceneSources& s) {
       }
       const Vec3 at(p.position.x, p.position.y, p.position.z);
       movable_positions.push_back(at);
-      const MovableReference* ref = nullptr;
-      for (const MovableReference& m : asset.movables) {
-        if (m.object_type == p.object_type() &&
-            (ref == nullptr ||
-             (m.position - at).squaredNorm() < (ref->position - at).squaredNorm())) {
-          ref = &m;
-        }
-      }
-      if (ref != nullptr) {
-        OrientedBox box;
+      if (const MovableReference* ref = nearest_movable(asset, p.object_type(), at)) {
         const Mat3 rotation = euler_rotation(Vec3(p.rotation.x, p.rotation.y, p.rotation.z));
-        box.center = at + rotation * ref->pivot_to_center;
-        box.axes = rotation * ref->local_axes;
-        box.half_extents = ref->half_extents;
-        movable_bottoms.emplace_back(at.x(), box.min_y(), at.z());
+        movable_bottoms.emplace_back(at.x(), posed_box(*ref, at, rotation).min_y(), at.z());
       }
     }
   }
   // (Before shelves become their boards: what stands on a shelf is in its box.)
   find_surface_levels(&asset.objects, movable_bottoms);
-  hinge_at_pivots(&asset.objects);
   for (StaticObject& o : asset.objects) {
     flatten_against_wall(&o);
     shelf_board(&o);
