@@ -1,5 +1,7 @@
 #include "hlsm/core/geometry.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace hlsm {
@@ -14,6 +16,16 @@ TEST(OrientedBox, ExtentAlongAFrameIsWhatItTakesUpThere) {
   EXPECT_TRUE(box.extent_along(box.axes).isApprox(Vec3(0.2, 0.05, 0.1), 1e-12));
   const auto b = box.bounds();
   EXPECT_TRUE((b[1] - b[0]).isApprox(2.0 * box.extent_along(Mat3::Identity()), 1e-12));
+}
+
+// Along one direction: the half extent along each axis of a frame is that frame's column.
+TEST(OrientedBox, HalfExtentAlongADirection) {
+  OrientedBox box = OrientedBox::axis_aligned(Vec3(1.0, 0.5, -2.0), Vec3(0.2, 0.05, 0.1));
+  box.axes = yaw_rotation(90.0);
+  EXPECT_NEAR(box.half_extent_along(Vec3::UnitX()), 0.1, 1e-12);
+  EXPECT_NEAR(box.half_extent_along(Vec3::UnitY()), 0.05, 1e-12);
+  const Vec3 diagonal = Vec3(1.0, 0.0, 1.0).normalized();
+  EXPECT_NEAR(box.half_extent_along(diagonal), (0.2 + 0.1) / std::sqrt(2.0), 1e-12);
 }
 
 // Turned about the vertical (or upside down) a box stands upright; tipped over it does not.

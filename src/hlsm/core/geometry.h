@@ -45,6 +45,10 @@ struct OrientedBox {
   Vec3 extent_along(const Mat3& frame) const {
     return (frame.transpose() * axes).cwiseAbs() * half_extents;
   }
+  // Its half extent along a unit `direction`.
+  double half_extent_along(const Vec3& direction) const {
+    return (axes.transpose() * direction).cwiseAbs().dot(half_extents);
+  }
   // Standing upright: one of its axes (the second) along the world's vertical.
   bool upright() const { return std::fabs(axes(1, 1)) >= 0.99; }
 

@@ -253,9 +253,9 @@ OrientedBox open_door(const SimObject& o) {
   const OrientedBox& b = o.box;
   const Vec3 front = o.front.normalized();
   const Vec3 hinge = o.hinge.normalized();
-  const double depth = (b.axes.transpose() * front).cwiseAbs().dot(b.half_extents);
-  const double width = (b.axes.transpose() * hinge).cwiseAbs().dot(b.half_extents);
-  const double half_height = (b.axes.transpose() * Vec3::UnitY()).cwiseAbs().dot(b.half_extents);
+  const double depth = b.half_extent_along(front);
+  const double width = b.half_extent_along(hinge);
+  const double half_height = b.half_extent_along(Vec3::UnitY());
   const Vec3 edge = b.center + front * depth + hinge * width;  // the hinge, on the front face
   OrientedBox door;
   door.axes.col(0) = front;
@@ -282,16 +282,14 @@ OrientedBox faucet_spout(const OrientedBox& box, const Vec3& basin) {
   }
   fwd.normalize();
   const Vec3 side = Vec3::UnitY().cross(fwd).normalized();
-  const auto extent = [&](const Vec3& d) {
-    return (box.axes.transpose() * d).cwiseAbs().dot(box.half_extents);
-  };
   OrientedBox spout;
   spout.axes.col(0) = fwd;
   spout.axes.col(1) = Vec3::UnitY();
   spout.axes.col(2) = side;
-  spout.center = box.center - fwd * kFaucetBack * extent(fwd);
-  spout.half_extents = Vec3(kFaucetDepth * extent(fwd), kFaucetHeight * extent(Vec3::UnitY()),
-                            kFaucetWidth * extent(side));
+  spout.center = box.center - fwd * kFaucetBack * box.half_extent_along(fwd);
+  spout.half_extents = Vec3(kFaucetDepth * box.half_extent_along(fwd),
+                            kFaucetHeight * box.half_extent_along(Vec3::UnitY()),
+                            kFaucetWidth * box.half_extent_along(side));
   return spout;
 }
 

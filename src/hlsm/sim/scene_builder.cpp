@@ -452,7 +452,7 @@ constexpr double kHingeSide = 0.5;
 Vec3 door_hinge(const StaticObject& o, const Vec3& toward) {
   const Vec3 across = Vec3::UnitY().cross(o.front).normalized();  // left, seen from outside
   if (const auto id = try_parse_object_id(o.object_id); id && !o.front.isZero()) {
-    const double width = (o.box.axes.transpose() * across).cwiseAbs().dot(o.box.half_extents);
+    const double width = o.box.half_extent_along(across);
     const double side = (Vec3(id->x, o.box.center.y(), id->z) - o.box.center).dot(across);
     if (std::abs(side) >= kHingeSide * width) {
       return side > 0.0 ? across : Vec3(-across);

@@ -625,8 +625,7 @@ StepResult World::open_close(int target, bool open) {
   o.is_open = open;
   // Drawers slide out (with what they hold) when opened, and back when closed.
   if (o.type == "Drawer" && !o.front.isZero()) {
-    const double depth =
-        2.0 * (o.box.axes.transpose() * o.front).cwiseAbs().dot(o.box.half_extents);
+    const double depth = 2.0 * o.box.half_extent_along(o.front);
     translate(target, (open ? 0.8 : -0.8) * depth * o.front);
   }
   // ALFRED: closing a Fridge cools what the (first) Fridge holds.
