@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hlsm/core/ontology.h"
 #include "hlsm/core/paths.h"
 #include "hlsm/sim/scene_asset.h"
 #include "hlsm/sim/scene_library.h"
@@ -189,6 +190,9 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   // and per pose on surfaces.
   EXPECT_GT(calibration.at("surface_drops").get<int>(), 20);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Fridge").at("mean_bbox_iou").get<double>(), 0.4);
+  // Slices put in a fridge, located on the shelf they were put on, get points of their own
+  // type in many fridges (and leave the fridge's point for any type to whole objects).
+  int fridge_slice_points = 0;
   // Knives' 2.1 pivots stand above where their blades rest: they settle, apples do not.
   const auto& floating = calibration.at("floating_types");
   ASSERT_TRUE(floating.contains("Knife"));
@@ -210,12 +214,18 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
       for (const auto& [type, p] : o.drop_points_by_type) {
         points.push_back(p);
       }
+      if (o.object_type == "Fridge") {
+        for (const auto& [type, p] : o.drop_points_by_type) {
+          fridge_slice_points += unsliced_type(type) != type ? 1 : 0;
+        }
+      }
       for (const Vec3& p : points) {
         EXPECT_TRUE(((p.cwiseAbs() - o.box.half_extents).array() <= 0.05 + 1e-9).all())
             << asset.floor_plan << " " << o.object_id << ": " << p.transpose();
       }
     }
   }
+  EXPECT_GE(fridge_slice_points, 10);
   // Slices lie in rows fitted to where the recorded bboxes show them.
   for (const char* type : {"Bread", "Potato", "Tomato"}) {
     const auto& fit = calibration.at("slice_rows").at(type);

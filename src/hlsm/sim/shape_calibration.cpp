@@ -280,20 +280,17 @@ std::optional<Vec3> located_from_bbox(const OrientedBox& box, const AgentState& 
   return r.eye + depth * r.ray;
 }
 
-// Where along the bbox centre's ray the box, moved there, projects most like the bbox
-// (its extents decide the depth); nullopt where no depth gives a bbox IoU of
-// kMinLocatedIou. Where one border of the image cuts the bbox (its centre is not the
-// object's), the rays through the bbox's middle line from its uncut edge to kMaxCutOff
-// pixels beyond that border are tried, in kCutStep steps, against the projection clipped
-// as the bbox is; where two borders do, nullopt.
+// The pixels an object's centre may project to, given its bbox: the bbox's centre or,
+// where one border of the image cuts the bbox (its centre is not the object's), the points
+// of the bbox's middle line from its uncut edge to kMaxCutOff pixels beyond that border, in
+// kCutStep steps; none where two borders do.
 constexpr double kMaxCutOff = 150.0;
 constexpr double kCutStep = 2.0;
 
-std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentState& agent,
-                                          const AlfredBbox& b) {
+std::vector<std::array<double, 2>> candidate_centres(const AlfredBbox& b) {
   const bool cut[4] = {b[0] <= 0, b[1] <= 1, b[2] >= kFrameWidth - 1, b[3] >= kFrameHeight};
   if (cut[0] + cut[1] + cut[2] + cut[3] > 1) {
-    return std::nullopt;
+    return {};
   }
   const std::array<double, 2> centre = bbox_centre(b);
   const double u = centre[0];
@@ -314,11 +311,20 @@ std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentSta
   } else if (cut[3]) {
     beyond(b[1] - 1.0, kFrameHeight + kMaxCutOff, false);
   }
+  return centres;
+}
+
+// Where, at the depths `depths` gives along a ray through each candidate centre, the box
+// moved there projects most like the bbox (clipped as the bbox is); nullopt where none
+// gives a bbox IoU of kMinLocatedIou.
+std::optional<Vec3> best_projected(
+    const OrientedBox& box, const AgentState& agent, const AlfredBbox& b,
+    const std::function<std::vector<double>(const CentreRay&)>& depths) {
   double best = kMinLocatedIou;
   std::optional<Vec3> at;
-  for (const auto& [cu, cv] : centres) {
+  for (const auto& [cu, cv] : candidate_centres(b)) {
     const CentreRay r = ray_through(agent, cu, cv);
-    for (double depth = 0.3; depth <= 2.5; depth += 0.01) {
+    for (double depth : depths(r)) {
       OrientedBox moved = box;
       moved.center = r.eye + depth * r.ray;
       const double iou = projected_bbox_iou(moved, agent, b);
@@ -329,6 +335,27 @@ std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentSta
     }
   }
   return at;
+}
+
+// The depth along the ray is free: the box's extents decide it.
+std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentState& agent,
+                                          const AlfredBbox& b) {
+  return best_projected(box, agent, b, [](const CentreRay& /*ray*/) {
+    std::vector<double> depths;
+    for (double depth = 0.3; depth <= 2.5; depth += 0.01) {
+      depths.push_back(depth);
+    }
+    return depths;
+  });
+}
+
+// The box's centre is held at height `y`: where the ray meets that plane.
+std::optional<Vec3> located_on_plane(const OrientedBox& box, double y, const AgentState& agent,
+                                     const AlfredBbox& b) {
+  return best_projected(box, agent, b, [y](const CentreRay& r) {
+    const double depth = std::abs(r.ray.y()) < 1e-6 ? -1.0 : (y - r.eye.y()) / r.ray.y();
+    return depth > 0.0 ? std::vector<double>{depth} : std::vector<double>{};
+  });
 }
 
 // Where the ray through the bbox's centre meets the horizontal plane at height `y`;
@@ -361,17 +388,32 @@ Vec3 median_point(const std::vector<Vec3>& points) {
   return m;
 }
 
-// Where an object the expert put in `receptacle` lies, in the receptacle's frame (the
-// bottom centre of the object), from its bbox at the next interaction with it: on the
-// plane it was put at in a basin, else, for round objects, at the depth its apparent size
-// gives; nullopt where neither tells.
+// Where an object the expert put in `receptacle` lies (its box's centre), from its bbox
+// at the next interaction with it: on the plane it was put at in a basin, or for a slice in a
+// fridge where its box there projects like the bbox (the shelf the placement chose tells its depth,
+// its box alone does not); else, for round objects, at the depth its apparent size gives, and for
+// other objects but slices at the depth their projection gives; nullopt where none tells.
+std::optional<Vec3> locate_put_object(const SimObject& object, const SimObject& receptacle,
+                                      const AgentState& agent, const AlfredBbox& bbox) {
+  const double y = object.box.center.y();
+  if (is_basin_type(receptacle.type)) {
+    return on_plane_from_bbox(y, agent, bbox);
+  }
+  if (is_round(object.type)) {
+    return located_from_bbox(object.box, agent, bbox);
+  }
+  if (is_slice(object.id)) {
+    return receptacle.type == "Fridge" ? located_on_plane(object.box, y, agent, bbox)
+                                       : std::nullopt;
+  }
+  return located_by_projection(object.box, agent, bbox);
+}
+
+// That place in the receptacle's frame, as the bottom centre of the object; nullopt where
+// it is not known or lies outside the receptacle.
 std::optional<Vec3> drop_sample(const SimObject& object, const SimObject& receptacle,
                                 const AgentState& agent, const AlfredBbox& bbox) {
-  const std::optional<Vec3> at =
-      is_basin_type(receptacle.type) ? on_plane_from_bbox(object.box.center.y(), agent, bbox)
-      : is_round(object.type)        ? located_from_bbox(object.box, agent, bbox)
-      : is_slice(object.id)          ? std::nullopt
-                                     : located_by_projection(object.box, agent, bbox);
+  const std::optional<Vec3> at = locate_put_object(object, receptacle, agent, bbox);
   if (!at) {
     return std::nullopt;
   }
@@ -404,6 +446,10 @@ struct BboxSamples {
   // Where what the expert put in a static container or basin (drawers aside, they move)
   // lies, by floor plan, receptacle id and object type (drop_sample).
   std::map<std::string, std::map<std::string, std::map<std::string, std::vector<Vec3>>>> drops;
+  // The same for slices put in a fridge: they count for their own type's drop point, not
+  // the fridge's (a slice lands where a whole would not).
+  std::map<std::string, std::map<std::string, std::map<std::string, std::vector<Vec3>>>>
+      slice_drops;
   // Where what the expert put on a static surface lies (the centre, in the surface's frame),
   // by floor plan, surface id, and the pose it was put from and its type.
   using PoseKey = std::tuple<long long, long long, int, int, std::string>;  // cm, cm, deg, deg
@@ -472,7 +518,8 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
           }
           if (unmoved && r.is_static && r.type != "Drawer" && places_inside(r.type)) {
             if (const auto d = drop_sample(o, r, world.agent(), low.interaction->bbox)) {
-              out.drops[t->scene.floor_plan][r.id][o.type].push_back(*d);
+              auto& into = r.type == "Fridge" && is_slice(o.id) ? out.slice_drops : out.drops;
+              into[t->scene.floor_plan][r.id][o.type].push_back(*d);
             }
           }
           put.erase(p);
@@ -542,6 +589,15 @@ std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
       }
       if (static_cast<int>(all.size()) >= kMinDropSamples) {
         drops.any = median_point(all);
+      }
+      if (const auto p = all_samples.slice_drops.find(plan); p != all_samples.slice_drops.end()) {
+        if (const auto r = p->second.find(id); r != p->second.end()) {
+          for (const auto& [type, points] : r->second) {
+            if (static_cast<int>(points.size()) >= kMinTypeDropSamples) {
+              drops.by_type[type] = median_point(points);
+            }
+          }
+        }
       }
       if (drops.any || !drops.by_type.empty()) {
         out[plan][id].any = drops.any;
