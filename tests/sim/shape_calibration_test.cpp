@@ -191,7 +191,7 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   EXPECT_GT(calibration.at("surface_drops").get<int>(), 20);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Fridge").at("mean_bbox_iou").get<double>(), 0.4);
   // Slices put in a fridge, located on the shelf they were put on, get points of their own
-  // type in many fridges (and leave the fridge's point for any type to whole objects).
+  // type in many fridges.
   int fridge_slice_points = 0;
   // Knives' 2.1 pivots stand above where their blades rest: they settle, apples do not.
   const auto& floating = calibration.at("floating_types");

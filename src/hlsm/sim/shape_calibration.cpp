@@ -389,10 +389,11 @@ Vec3 median_point(const std::vector<Vec3>& points) {
 }
 
 // Where an object the expert put in `receptacle` lies (its box's centre), from its bbox
-// at the next interaction with it: on the plane it was put at in a basin, or for a slice in a
-// fridge where its box there projects like the bbox (the shelf the placement chose tells its depth,
-// its box alone does not); else, for round objects, at the depth its apparent size gives, and for
-// other objects but slices at the depth their projection gives; nullopt where none tells.
+// at the next interaction with it: on the plane it was put at in a basin, and for a slice
+// in a fridge where its box on that plane projects like the bbox (the shelf the placement
+// chose tells its depth, its box alone does not); else, for round objects, at the depth
+// their apparent size gives, and for other objects but slices at the depth their
+// projection gives; nullopt where none tells.
 std::optional<Vec3> locate_put_object(const SimObject& object, const SimObject& receptacle,
                                       const AgentState& agent, const AlfredBbox& bbox) {
   const double y = object.box.center.y();
@@ -558,7 +559,13 @@ std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
     const std::map<std::string, const SceneAsset*>& assets,
     const std::vector<const Trajectory*>& trajectories) {
   const BboxSamples all_samples = bbox_samples(assets, trajectories);
-  const auto& samples = all_samples.drops;
+  // Every receptacle with samples, of slices alone too.
+  auto samples = all_samples.drops;
+  for (const auto& [plan, receptacles] : all_samples.slice_drops) {
+    for (const auto& entry : receptacles) {
+      samples[plan].try_emplace(entry.first);
+    }
+  }
   std::map<std::string, std::map<std::string, DropPoints>> out;
   for (const auto& [plan, surfaces] : all_samples.on_surface) {
     for (const auto& [id, by_pose] : surfaces) {
