@@ -560,6 +560,28 @@ TEST_F(WorldTest, PutIntoTheSinkBasinRestsOnItsBottom) {
   EXPECT_NEAR(object(kApple).box.min_y(), object(kSinkBasin).box.min_y(), 1e-9);
 }
 
+// In a basin things rest on its curved bottom a few centimetres apart in height: what is
+// put where something lies goes beside it even where their boxes do not meet vertically.
+TEST_F(WorldTest, WhatIsPutInABasinWhereSomethingLiesGoesBesideIt) {
+  const int start = world_.agent().rotation;
+  EXPECT_OK(act(ActionType::kPickupObject, kApple));
+  face(180);
+  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  world_.mutable_object(index(kApple)).box.center.y() += 0.05;
+  face(start);
+  EXPECT_OK(act(ActionType::kPickupObject, kKnife));
+  face(180);
+  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  const OrientedBox& sink = object(kSinkBasin).box;
+  const OrientedBox& knife = object(kKnife).box;
+  const OrientedBox& apple = object(kApple).box;
+  EXPECT_LT(knife.max_y(), apple.min_y());
+  const Vec3 gap = (sink.to_local(knife.center) - sink.to_local(apple.center)).cwiseAbs() -
+                   (knife.extent_along(sink.axes) + apple.extent_along(sink.axes));
+  EXPECT_GE(std::max(gap.x(), gap.z()), -0.02 - 1e-9) << gap.transpose();
+  EXPECT_NEAR(knife.min_y(), sink.min_y(), 1e-9);
+}
+
 // The sink basin is 0.6 m wide and 0.5 m deep: a 0.56 m knife held pointing into it is
 // turned a quarter to lie across it; one held across it stays as it is.
 TEST_F(WorldTest, WhatDoesNotFitABasinLengthwiseIsTurnedAQuarter) {

@@ -570,7 +570,7 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
     }
   }
   // AI2-THOR skips a spawn point where the object would hit what already lies there.
-  if (mode == Placement::kIn) {
+  if (mode == Placement::kIn || mode == Placement::kBowl) {
     local = beside_what_lies_there(object, receptacle, local, half, room);
   }
   return r.to_world(local);
@@ -586,10 +586,15 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
       lying.emplace_back(r.to_local(objects_[i].box.center), objects_[i].box.extent_along(r.axes));
     }
   }
+  // In a basin what lies there rests on its curved bottom a few centimetres higher or lower
+  // (FloorPlan16's apple 3 cm above a butter knife's bottom): there boxes collide by their
+  // horizontal extents alone.
+  const bool basin = placement_of(objects_[container].type) == Placement::kBowl;
   const auto collides = [&](const Vec3& c) {
     return std::any_of(lying.begin(), lying.end(), [&](const std::pair<Vec3, Vec3>& other) {
       const Vec3 gap = (c - other.first).cwiseAbs() - (half + other.second);
-      return gap.maxCoeff() < -kCollisionSlack;
+      const double nearest = basin ? std::max(gap.x(), gap.z()) : gap.maxCoeff();
+      return nearest < -kCollisionSlack;
     });
   };
   if (!collides(preferred)) {

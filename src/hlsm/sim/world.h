@@ -186,9 +186,9 @@ class World {
   // Moves an object and everything on or in it by `offset`.
   void translate(int index, const Vec3& offset);
   std::optional<Vec3> placement(int object, int receptacle) const;
-  // Where in a container `object` (half extents `half` in its frame, its centre within
-  // `room` of the middle) goes when `preferred` (in the container's frame) would cut into
-  // what already lies there.
+  // Where in a container or basin `object` (half extents `half` in its frame, its centre
+  // within `room` of the middle) goes when `preferred` (in the container's frame) would cut
+  // into what already lies there.
   Vec3 beside_what_lies_there(int object, int container, const Vec3& preferred, const Vec3& half,
                               const Vec3& room) const;
 
