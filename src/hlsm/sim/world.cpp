@@ -586,9 +586,9 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
       lying.emplace_back(r.to_local(objects_[i].box.center), objects_[i].box.extent_along(r.axes));
     }
   }
-  // In a basin what lies there rests on its curved bottom a few centimetres higher or lower
-  // (FloorPlan16's apple 3 cm above a butter knife's bottom): there boxes collide by their
-  // horizontal extents alone.
+  // In a basin (a sink, a bowl, a pot) what lies there rests on its curved bottom a few
+  // centimetres higher or lower (FloorPlan16's apple 3 cm above a butter knife's bottom):
+  // there boxes collide by their horizontal extents alone.
   const bool basin = placement_of(objects_[container].type) == Placement::kBowl;
   const auto collides = [&](const Vec3& c) {
     return std::any_of(lying.begin(), lying.end(), [&](const std::pair<Vec3, Vec3>& other) {
