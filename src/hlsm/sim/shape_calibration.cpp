@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hlsm/core/object_id.h"
+#include "hlsm/core/ontology.h"
 #include "hlsm/core/rle_mask.h"
 #include "hlsm/sim/episode_setup.h"
 #include "hlsm/sim/expert_replay.h"
@@ -447,10 +448,6 @@ struct BboxSamples {
   // Where what the expert put in a static container or basin (drawers aside, they move)
   // lies, by floor plan, receptacle id and object type (drop_sample).
   std::map<std::string, std::map<std::string, std::map<std::string, std::vector<Vec3>>>> drops;
-  // The same for slices put in a fridge: they count for their own type's drop point, not
-  // the fridge's (a slice lands where a whole would not).
-  std::map<std::string, std::map<std::string, std::map<std::string, std::vector<Vec3>>>>
-      slice_drops;
   // Where what the expert put on a static surface lies (the centre, in the surface's frame),
   // by floor plan, surface id, and the pose it was put from and its type.
   using PoseKey = std::tuple<long long, long long, int, int, std::string>;  // cm, cm, deg, deg
@@ -519,8 +516,7 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
           }
           if (unmoved && r.is_static && r.type != "Drawer" && places_inside(r.type)) {
             if (const auto d = drop_sample(o, r, world.agent(), low.interaction->bbox)) {
-              auto& into = r.type == "Fridge" && is_slice(o.id) ? out.slice_drops : out.drops;
-              into[t->scene.floor_plan][r.id][o.type].push_back(*d);
+              out.drops[t->scene.floor_plan][r.id][o.type].push_back(*d);
             }
           }
           put.erase(p);
@@ -559,13 +555,7 @@ std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
     const std::map<std::string, const SceneAsset*>& assets,
     const std::vector<const Trajectory*>& trajectories) {
   const BboxSamples all_samples = bbox_samples(assets, trajectories);
-  // Every receptacle with samples, of slices alone too.
-  auto samples = all_samples.drops;
-  for (const auto& [plan, receptacles] : all_samples.slice_drops) {
-    for (const auto& entry : receptacles) {
-      samples[plan].try_emplace(entry.first);
-    }
-  }
+  const auto& samples = all_samples.drops;
   std::map<std::string, std::map<std::string, DropPoints>> out;
   for (const auto& [plan, surfaces] : all_samples.on_surface) {
     for (const auto& [id, by_pose] : surfaces) {
@@ -586,25 +576,22 @@ std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
   }
   for (const auto& [plan, receptacles] : samples) {
     for (const auto& [id, by_type] : receptacles) {
+      const auto parsed = try_parse_object_id(id);
+      const bool fridge = parsed && parsed->object_type() == "Fridge";
       std::vector<Vec3> all;
       DropPoints drops;
       for (const auto& [type, points] : by_type) {
-        all.insert(all.end(), points.begin(), points.end());
+        // Slices in a fridge count for their own type's point, not the fridge's: a slice
+        // lands where a whole would not.
+        if (!fridge || unsliced_type(type) == type) {
+          all.insert(all.end(), points.begin(), points.end());
+        }
         if (static_cast<int>(points.size()) >= kMinTypeDropSamples) {
           drops.by_type[type] = median_point(points);
         }
       }
       if (static_cast<int>(all.size()) >= kMinDropSamples) {
         drops.any = median_point(all);
-      }
-      if (const auto p = all_samples.slice_drops.find(plan); p != all_samples.slice_drops.end()) {
-        if (const auto r = p->second.find(id); r != p->second.end()) {
-          for (const auto& [type, points] : r->second) {
-            if (static_cast<int>(points.size()) >= kMinTypeDropSamples) {
-              drops.by_type[type] = median_point(points);
-            }
-          }
-        }
       }
       if (drops.any || !drops.by_type.empty()) {
         out[plan][id].any = drops.any;
