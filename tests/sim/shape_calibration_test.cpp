@@ -193,6 +193,7 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   // Slices put in a fridge, located on the shelf they were put on, get points of their own
   // type in many fridges.
   int fridge_slice_points = 0;
+  int floor_plan_18_slice_points = 0;
   // Knives' 2.1 pivots stand above where their blades rest: they settle, apples do not.
   const auto& floating = calibration.at("floating_types");
   ASSERT_TRUE(floating.contains("Knife"));
@@ -217,6 +218,8 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
       if (o.object_type == "Fridge") {
         for (const auto& [type, p] : o.drop_points_by_type) {
           fridge_slice_points += unsliced_type(type) != type ? 1 : 0;
+          floor_plan_18_slice_points +=
+              asset.floor_plan == "FloorPlan18" && unsliced_type(type) != type ? 1 : 0;
         }
       }
       for (const Vec3& p : points) {
@@ -225,7 +228,10 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
       }
     }
   }
-  EXPECT_GE(fridge_slice_points, 10);
+  // Slices in fridges get points of their own (23 from one pass, 37 from two): FloorPlan18's
+  // are seen at the horizon on its top shelf, which only the second pass places them on.
+  EXPECT_GE(fridge_slice_points, 30);
+  EXPECT_GE(floor_plan_18_slice_points, 2);
   // Slices lie in rows fitted to where the recorded bboxes show them.
   for (const char* type : {"Bread", "Potato", "Tomato"}) {
     const auto& fit = calibration.at("slice_rows").at(type);

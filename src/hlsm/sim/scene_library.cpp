@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 73;
+constexpr int kBuilderVersion = 74;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -33,6 +33,27 @@ void fnv(std::uint64_t* h, const void* data, std::size_t n) {
 
 int scene_number(const std::string& floor_plan) {
   return std::atoi(floor_plan.c_str() + 9);
+}
+
+constexpr int kDropPointPasses = 2;
+
+// Sets each receptacle's drop points to those found (none where none were).
+void set_drop_points(std::vector<SceneAsset>* assets,
+                     const std::map<std::string, std::map<std::string, DropPoints>>& drops) {
+  for (SceneAsset& asset : *assets) {
+    const auto d = drops.find(asset.floor_plan);
+    for (StaticObject& o : asset.objects) {
+      const DropPoints* found = nullptr;
+      if (d != drops.end()) {
+        if (const auto p = d->second.find(o.object_id); p != d->second.end()) {
+          found = &p->second;
+        }
+      }
+      o.drop_point = found != nullptr ? found->any : std::nullopt;
+      o.drop_points_by_type = found != nullptr ? found->by_type : std::map<std::string, Vec3>{};
+      o.surface_drops = found != nullptr ? found->on_surface : std::vector<SurfaceDrop>{};
+    }
+  }
 }
 
 }  // namespace
@@ -183,19 +204,19 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
       turn_slice_rows(&asset, t->second);
     }
   }
-  const auto drops = calibrate_drop_points(by_name, calibration_set);
+  // Twice: the samples are located on the plane of the height the placement puts the
+  // object at (a slice in a fridge), and the first pass places by the rule, without the
+  // drop points the replay then uses (FloorPlan18's fridge: the shelf under the agent's
+  // height, where the slices' rays never come down to; with the first pass's points, the
+  // top shelf they were put on).
+  for (int pass = 0; pass < kDropPointPasses; ++pass) {
+    set_drop_points(&assets, calibrate_drop_points(by_name, calibration_set));
+  }
   for (SceneAsset& asset : assets) {
-    if (const auto d = drops.find(asset.floor_plan); d != drops.end()) {
-      for (StaticObject& o : asset.objects) {
-        if (const auto p = d->second.find(o.object_id); p != d->second.end()) {
-          o.drop_point = p->second.any;
-          o.drop_points_by_type = p->second.by_type;
-          o.surface_drops = p->second.on_surface;
-          calibration.surface_drops += static_cast<int>(o.surface_drops.size());
-          calibration.drop_points += o.drop_point ? 1 : 0;
-          calibration.typed_drop_points += static_cast<int>(o.drop_points_by_type.size());
-        }
-      }
+    for (const StaticObject& o : asset.objects) {
+      calibration.surface_drops += static_cast<int>(o.surface_drops.size());
+      calibration.drop_points += o.drop_point ? 1 : 0;
+      calibration.typed_drop_points += static_cast<int>(o.drop_points_by_type.size());
     }
     write_file_atomically(out_dir / (asset.floor_plan + ".json"), scene_asset_to_json(asset));
   }
