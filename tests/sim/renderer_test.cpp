@@ -296,6 +296,30 @@ TEST_F(RendererTest, ACounterTopEndsAtTheFrontsBelowIt) {
   EXPECT_GT(alone.instance_mask(1).count(), f.instance_mask(1).count());
 }
 
+// An L-shaped counter's box reaches out over the floor in front of a fridge (FloorPlan2's,
+// 0.26 m, hid the fridge's lower shelves): the floor is free up to the fridge's front, though
+// the cells just before it are not navigable, so no counter top is drawn there.
+TEST_F(RendererTest, NoCounterTopIsDrawnBeforeAFridge) {
+  const auto counter_pixels_ahead = [&](double fridge_front) {
+    SceneAsset asset = test_scene();
+    asset.objects = {box_object("CounterTop|+00.00|+00.90|+00.70", "CounterTop",
+                                Vec3(0.0, 0.45, 0.7), Vec3(0.6, 0.45, 0.45)),
+                     box_object("Fridge|+00.00|+00.00|+00.80", "Fridge",
+                                Vec3(0.0, 0.9, fridge_front + 0.4), Vec3(0.3, 0.9, 0.4))};
+    asset.navigable = {{0, 0}};
+    const RenderedFrame f = render_from_start(asset, 45);
+    int pixels = 0;
+    for (int row = 0; row < 300; ++row) {
+      pixels += f.instance[row * 300 + 150] == 1 ? 1 : 0;
+    }
+    return pixels;
+  };
+  // The middle column looks down over the floor to the fridge's front.
+  EXPECT_EQ(counter_pixels_ahead(0.4), 0);
+  // A fridge further out leaves the counter's strip before it.
+  EXPECT_GT(counter_pixels_ahead(0.5), 10);
+}
+
 // A television's box takes in its stand's foot, a desktop computer's its keyboard: what
 // lies in front of the screen is inside the box, and shows, as the screen is drawn as a
 // panel through it.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -107,6 +108,7 @@ struct SlabCuts {
   std::vector<OrientedBox> basins;  // sinks set in a counter; what stands where its box reaches
   std::vector<OrientedBox>
       bases;  // the scene's closed cabinets and drawers, which counters stand on
+  std::vector<OrientedBox> fridges;           // the floor in front of them is free
   std::vector<std::array<int, 2>> navigable;  // sorted
   // The floor cuts of each static slab, by object id: they depend on the scene alone.
   mutable std::map<std::string, std::vector<Rect>> floor_cuts;
@@ -115,38 +117,60 @@ struct SlabCuts {
 // How far a counter top reaches out over the fronts of the cabinets it stands on.
 constexpr double kCounterOverhang = 0.03;
 
-// How far beyond the edge [lo, hi] (along `along`, at `edge` on the other axis, facing
-// `dir`) the floor reaches before the nearest base under the slab, less the overhang; 0
-// where no base lies within a cell.
-double floor_beyond(const OrientedBox& slab, const std::vector<OrientedBox>& bases, int along,
-                    double lo, double hi, double edge, double dir) {
-  constexpr double kCell = 0.25;
+// How far the box `b` lies beyond the edge [lo, hi] (along `along`, at `edge` on the other
+// axis, facing `dir`); nullopt where it is not in front of the edge or lies further than
+// `within`.
+std::optional<double> distance_beyond(const OrientedBox& b, int along, double lo, double hi,
+                                      double edge, double dir, double within) {
   const int across = 2 - along;  // x (0) <-> z (2)
-  double reach = 0.0;
-  bool found = false;
-  for (const OrientedBox& b : bases) {
+  double min_a = 1e30;
+  double max_a = -1e30;
+  double near = 1e30;
+  for (const Vec3& c : b.corners()) {
+    min_a = std::min(min_a, c[along]);
+    max_a = std::max(max_a, c[along]);
+    near = std::min(near, dir * (c[across] - edge));
+  }
+  if (max_a <= lo || min_a >= hi || near < -1e-3 || near > within) {
+    return std::nullopt;
+  }
+  return near;
+}
+
+// A fridge stands on the floor beside the counters: the floor before it is free up to
+// its front, though the cells just before it are not navigable (FloorPlan2's L-shaped
+// counter box reaches 0.26 m out in front of the fridge, and its slab hid the fridge's
+// lower shelves).
+constexpr double kFridgeFrontReach = 0.3;
+
+// How far beyond the edge [lo, hi] (along `along`, at `edge` on the other axis, facing
+// `dir`) the floor reaches before the nearest base under the slab, less the overhang, or,
+// with no base within a cell, before a fridge; 0 where neither lies near.
+double floor_beyond(const OrientedBox& slab, const SlabCuts& cuts, int along, double lo, double hi,
+                    double edge, double dir) {
+  constexpr double kCell = 0.25;
+  std::optional<double> reach;
+  for (const OrientedBox& b : cuts.bases) {
     const Vec3 under = slab.to_local(b.center);
     if (b.max_y() > slab.max_y() + 0.02 || b.max_y() < slab.min_y() - 0.6 ||
         std::abs(under.x()) > slab.half_extents.x() ||
         std::abs(under.z()) > slab.half_extents.z()) {
       continue;
     }
-    double min_a = 1e30;
-    double max_a = -1e30;
-    double near = 1e30;
-    for (const Vec3& c : b.corners()) {
-      min_a = std::min(min_a, c[along]);
-      max_a = std::max(max_a, c[along]);
-      near = std::min(near, dir * (c[across] - edge));
+    if (const auto near = distance_beyond(b, along, lo, hi, edge, dir, kCell)) {
+      const double d = std::max(0.0, *near - kCounterOverhang);
+      reach = reach ? std::min(*reach, d) : d;
     }
-    if (max_a <= lo || min_a >= hi || near < -1e-3 || near > kCell) {
-      continue;
-    }
-    const double d = std::max(0.0, near - kCounterOverhang);
-    reach = found ? std::min(reach, d) : d;
-    found = true;
   }
-  return reach;
+  if (reach) {
+    return *reach;
+  }
+  for (const OrientedBox& b : cuts.fridges) {
+    if (const auto near = distance_beyond(b, along, lo, hi, edge, dir, kFridgeFrontReach)) {
+      reach = reach ? std::min(*reach, *near) : *near;
+    }
+  }
+  return reach.value_or(0.0);
 }
 
 // The navigable floor cells under a slab, as holes: where the agent can stand there is no
@@ -179,10 +203,10 @@ void add_floor_cuts(const OrientedBox& slab, const SlabCuts& cuts, std::vector<R
       double x1 = i * 0.25 + kHalf;
       double z0 = k * 0.25 - kHalf;
       double z1 = k * 0.25 + kHalf;
-      const double wx0 = floor_beyond(slab, cuts.bases, 2, z0, z1, x0, -1.0);
-      const double wx1 = floor_beyond(slab, cuts.bases, 2, z0, z1, x1, 1.0);
-      const double wz0 = floor_beyond(slab, cuts.bases, 0, x0, x1, z0, -1.0);
-      const double wz1 = floor_beyond(slab, cuts.bases, 0, x0, x1, z1, 1.0);
+      const double wx0 = floor_beyond(slab, cuts, 2, z0, z1, x0, -1.0);
+      const double wx1 = floor_beyond(slab, cuts, 2, z0, z1, x1, 1.0);
+      const double wz0 = floor_beyond(slab, cuts, 0, x0, x1, z0, -1.0);
+      const double wz1 = floor_beyond(slab, cuts, 0, x0, x1, z1, 1.0);
       x0 -= wx0;
       x1 += wx1;
       z0 -= wz0;
@@ -514,7 +538,11 @@ class GlRenderer : public Renderer {
     cuts_.navigable = asset.navigable;
     std::sort(cuts_.navigable.begin(), cuts_.navigable.end());
     cuts_.bases.clear();
+    cuts_.fridges.clear();
     for (const StaticObject& o : asset.objects) {
+      if (o.object_type == "Fridge") {
+        cuts_.fridges.push_back(o.box);
+      }
       if (!o.is_open && (o.object_type == "Cabinet" || o.object_type == "Drawer")) {
         cuts_.bases.push_back(o.box);
       }
