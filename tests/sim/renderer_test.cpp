@@ -320,6 +320,26 @@ TEST_F(RendererTest, NoCounterTopIsDrawnBeforeAFridge) {
   EXPECT_GT(counter_pixels_ahead(0.5), 10);
 }
 
+// An open cabinet under a sink has no top: the basin hangs into it, and what lies inside,
+// beside the basin, shows from above (FloorPlan4's plate); a closed one keeps its top.
+TEST_F(RendererTest, AnOpenCabinetUnderASinkHasNoTop) {
+  const auto apple_pixels = [&](bool open) {
+    SceneAsset asset = test_scene();
+    asset.objects = {box_object("Sink|+00.00|+00.90|+00.80|SinkBasin", "SinkBasin",
+                                Vec3(0.0, 0.9, 0.8), Vec3(0.2, 0.01, 0.15)),
+                     box_object("Cabinet|+00.00|+00.40|+00.80", "Cabinet", Vec3(0.0, 0.4, 0.8),
+                                Vec3(0.3, 0.4, 0.3)),
+                     box_object("Apple|+00.00|+00.15|+01.05", "Apple", Vec3(0.0, 0.15, 1.05),
+                                Vec3(0.05, 0.05, 0.05))};
+    asset.objects[1].front = Vec3(0.0, 0.0, -1.0);
+    asset.objects[1].is_open = open;
+    return render_from_start(asset, 60).instance_mask(3).count();
+  };
+  // The ray to the apple comes down past the basin's near edge, through where the top was.
+  EXPECT_GT(apple_pixels(true), 50);
+  EXPECT_EQ(apple_pixels(false), 0);
+}
+
 // A television's box takes in its stand's foot, a desktop computer's its keyboard: what
 // lies in front of the screen is inside the box, and shows, as the screen is drawn as a
 // panel through it.

@@ -47,11 +47,12 @@ void add_quad(std::vector<Vertex>* out, const std::array<Vec3, 4>& p, const Vec3
 }
 
 void add_box(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t instance,
-             std::int32_t cls, const Vec3& open_face) {
+             std::int32_t cls, const Vec3& open_face, const Vec3& also_open) {
   for (int axis = 0; axis < 3; ++axis) {
     for (double sign : {1.0, -1.0}) {
       const Vec3 n = sign * box.axes.col(axis);
-      if (!open_face.isZero() && n.dot(open_face) > 0.7) {
+      if ((!open_face.isZero() && n.dot(open_face) > 0.7) ||
+          (!also_open.isZero() && n.dot(also_open) > 0.7)) {
         continue;
       }
       const int u = (axis + 1) % 3;

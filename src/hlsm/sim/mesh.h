@@ -23,10 +23,10 @@ struct Vertex {
 void add_quad(std::vector<Vertex>* out, const std::array<Vec3, 4>& p, const Vec3& normal,
               std::int32_t instance, std::int32_t cls);
 
-// The six faces of a box, without the one facing `open_face` if that is non-zero (an open
-// container shows its inside).
+// The six faces of a box, without those facing `open_face` and `also_open` where they are
+// non-zero (an open container shows its inside).
 void add_box(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t instance,
-             std::int32_t cls, const Vec3& open_face);
+             std::int32_t cls, const Vec3& open_face, const Vec3& also_open = Vec3::Zero());
 
 // The ellipsoid inscribed in the box (apples, tomatoes, eggs).
 void add_ellipsoid(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t instance,

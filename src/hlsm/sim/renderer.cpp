@@ -109,6 +109,7 @@ struct SlabCuts {
   std::vector<OrientedBox>
       bases;  // the scene's closed cabinets and drawers, which counters stand on
   std::vector<OrientedBox> fridges;           // the floor in front of them is free
+  std::vector<OrientedBox> sink_basins;       // open cabinets under them have no top
   std::vector<std::array<int, 2>> navigable;  // sorted
   // The floor cuts of each static slab, by object id: they depend on the scene alone.
   mutable std::map<std::string, std::vector<Rect>> floor_cuts;
@@ -389,6 +390,18 @@ void add_lamp(std::vector<Vertex>* out, const OrientedBox& box, const LampShade&
   add_cylinder(out, part(shade_part.height, shade_part.width, 1.0), instance, cls, false);
 }
 
+// An open cabinet under a sink has no top: the sink's basin hangs into it, and ALFRED's
+// frames see past the basin down into it (FloorPlan4's plate, under a ladle, in the cabinet
+// under its sink; the sink itself is not drawn).
+bool under_a_sink(const OrientedBox& box, const SlabCuts& cuts) {
+  const auto at = box.bounds();
+  return std::any_of(cuts.sink_basins.begin(), cuts.sink_basins.end(), [&](const OrientedBox& b) {
+    const auto in = b.bounds();
+    return at[0].x() < in[1].x() && at[1].x() > in[0].x() && at[0].z() < in[1].z() &&
+           at[1].z() > in[0].z() && at[1].y() <= in[0].y() + 1e-3;
+  });
+}
+
 void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t instance,
                       const SlabCuts& cuts) {
   const std::int32_t cls = class_index(o.type);
@@ -455,7 +468,9 @@ void add_object_shape(std::vector<Vertex>* out, const SimObject& o, std::int32_t
       // A coffee machine's box takes in the recess where a mug stands: it is drawn open
       // at the front so the mug shows.
       const bool open_front = hinged || (o.type == "CoffeeMachine" && !o.front.isZero());
-      add_box(out, o.box, instance, cls, open_front ? o.front : Vec3::Zero());
+      const bool open_top = o.type == "Cabinet" && o.is_open && under_a_sink(o.box, cuts);
+      add_box(out, o.box, instance, cls, open_front ? o.front : Vec3::Zero(),
+              open_top ? Vec3(Vec3::UnitY()) : Vec3::Zero());
       if (hinged && !o.hinge.isZero()) {
         add_box(out, open_door(o), instance, cls, Vec3::Zero());
       }
@@ -539,9 +554,13 @@ class GlRenderer : public Renderer {
     std::sort(cuts_.navigable.begin(), cuts_.navigable.end());
     cuts_.bases.clear();
     cuts_.fridges.clear();
+    cuts_.sink_basins.clear();
     for (const StaticObject& o : asset.objects) {
       if (o.object_type == "Fridge") {
         cuts_.fridges.push_back(o.box);
+      }
+      if (o.object_type == "SinkBasin") {
+        cuts_.sink_basins.push_back(o.box);
       }
       if (!o.is_open && (o.object_type == "Cabinet" || o.object_type == "Drawer")) {
         cuts_.bases.push_back(o.box);
