@@ -244,6 +244,17 @@ TEST_F(RendererTest, ShapesFollowWhatTheMasksShow) {
   EXPECT_NEAR(apple_pixels / (side * side), M_PI / 4.0, 0.12);
 }
 
+// A tomato slice is a disc: standing face on, it takes pi / 4 of the square its box's
+// face projects to.
+TEST_F(RendererTest, ATomatoSliceIsADisc) {
+  SceneAsset asset = test_scene();
+  asset.objects = {box_object("Tomato|+00.00|+01.58|+01.00|TomatoSliced_1", "TomatoSliced",
+                              Vec3(0.0, 1.576, 1.0), Vec3(0.05, 0.05, 0.005))};
+  const int pixels = render_from_start(asset, 0).instance_mask(1).count();
+  const double side = 2.0 * 0.05 / 0.995 * 259.81;  // the face, 0.995 m ahead
+  EXPECT_NEAR(pixels / (side * side), M_PI / 4.0, 0.05);
+}
+
 // A bathtub's faucet is drawn as a pipe, a sink's as its spout's block: the same faucet box
 // takes fewer pixels over a bathtub (FloorPlan402's cloth shows beside its spout).
 TEST_F(RendererTest, ABathtubsFaucetIsAPipe) {

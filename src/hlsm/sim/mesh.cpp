@@ -28,6 +28,11 @@ Shape shape_of(std::string_view type) {
       type == "PepperShaker" || type == "SaltShaker" || type == "ToiletPaper") {
     return Shape::kCylinder;
   }
+  // Slices of round things are discs: the cylinder along their thin axis (mask IoU of
+  // apple slices 0.29 -> 0.32, tomato slices 0.16 -> 0.19; potato slices, oval, lose).
+  if (type == "AppleSliced" || type == "TomatoSliced" || type == "LettuceSliced") {
+    return Shape::kCylinder;
+  }
   return Shape::kBox;
 }
 
