@@ -28,6 +28,16 @@ TEST(OrientedBox, HalfExtentAlongADirection) {
   EXPECT_NEAR(box.half_extent_along(diagonal), (0.2 + 0.1) / std::sqrt(2.0), 1e-12);
 }
 
+// Footprints overlap whatever the heights: a cabinet under a basin, not one beside it.
+TEST(OrientedBox, FootprintsOverlapInXAndZAlone) {
+  const OrientedBox basin = OrientedBox::axis_aligned(Vec3(0.0, 0.9, 0.0), Vec3(0.2, 0.01, 0.2));
+  const OrientedBox under = OrientedBox::axis_aligned(Vec3(0.3, 0.4, 0.1), Vec3(0.15, 0.4, 0.3));
+  const OrientedBox beside = OrientedBox::axis_aligned(Vec3(0.5, 0.4, 0.0), Vec3(0.2, 0.4, 0.2));
+  EXPECT_TRUE(footprints_overlap(basin, under));
+  EXPECT_TRUE(footprints_overlap(under, basin));
+  EXPECT_FALSE(footprints_overlap(basin, beside));
+}
+
 // Turned about the vertical (or upside down) a box stands upright; tipped over it does not.
 TEST(OrientedBox, UprightWhenItsSecondAxisIsVertical) {
   OrientedBox box;

@@ -96,6 +96,12 @@ std::array<Vec3, 2> OrientedBox::bounds() const {
   return {center - extent, center + extent};
 }
 
+bool footprints_overlap(const OrientedBox& a, const OrientedBox& b) {
+  const auto p = a.bounds();
+  const auto q = b.bounds();
+  return p[0].x() < q[1].x() && p[1].x() > q[0].x() && p[0].z() < q[1].z() && p[1].z() > q[0].z();
+}
+
 std::array<Vec3, 8> OrientedBox::corners() const {
   std::array<Vec3, 8> out;
   for (int i = 0; i < 8; ++i) {

@@ -65,6 +65,10 @@ struct OrientedBox {
   OrientedBox translated(const Vec3& offset) const;
 };
 
+// Whether the world-axis bounds of `a` and `b` overlap horizontally (in x and z): one
+// stands over or under the other.
+bool footprints_overlap(const OrientedBox& a, const OrientedBox& b);
+
 // Rotation about the world y axis by `degrees`, AI2-THOR's yaw convention: 0 faces +z,
 // 90 faces +x.
 Mat3 yaw_rotation(double degrees);

@@ -394,11 +394,8 @@ void add_lamp(std::vector<Vertex>* out, const OrientedBox& box, const LampShade&
 // frames see past the basin down into it (FloorPlan4's plate, under a ladle, in the cabinet
 // under its sink; the sink itself is not drawn).
 bool under_a_sink(const OrientedBox& box, const SlabCuts& cuts) {
-  const auto at = box.bounds();
   return std::any_of(cuts.sink_basins.begin(), cuts.sink_basins.end(), [&](const OrientedBox& b) {
-    const auto in = b.bounds();
-    return at[0].x() < in[1].x() && at[1].x() > in[0].x() && at[0].z() < in[1].z() &&
-           at[1].z() > in[0].z() && at[1].y() <= in[0].y() + 1e-3;
+    return footprints_overlap(box, b) && box.max_y() <= b.min_y() + 1e-3;
   });
 }
 

@@ -397,8 +397,7 @@ void clear_basins(std::vector<StaticObject>* objects) {
         continue;
       }
       const auto at = b.bounds();
-      const bool under = at[0].x() < in[1].x() && at[1].x() > in[0].x() && at[0].z() < in[1].z() &&
-                         at[1].z() > in[0].z();
+      const bool under = footprints_overlap(b, basin.box);
       const double top = at[1].y();
       const double bottom = in[0].y() - kBelowBasin;
       if (under && top > bottom && top < in[1].y() && at[0].y() < bottom) {

@@ -40,18 +40,19 @@ constexpr int kDropPointPasses = 2;
 // Sets each receptacle's drop points to those found (none where none were).
 void set_drop_points(std::vector<SceneAsset>* assets,
                      const std::map<std::string, std::map<std::string, DropPoints>>& drops) {
+  const DropPoints none;
   for (SceneAsset& asset : *assets) {
     const auto d = drops.find(asset.floor_plan);
     for (StaticObject& o : asset.objects) {
-      const DropPoints* found = nullptr;
+      const DropPoints* found = &none;
       if (d != drops.end()) {
         if (const auto p = d->second.find(o.object_id); p != d->second.end()) {
           found = &p->second;
         }
       }
-      o.drop_point = found != nullptr ? found->any : std::nullopt;
-      o.drop_points_by_type = found != nullptr ? found->by_type : std::map<std::string, Vec3>{};
-      o.surface_drops = found != nullptr ? found->on_surface : std::vector<SurfaceDrop>{};
+      o.drop_point = found->any;
+      o.drop_points_by_type = found->by_type;
+      o.surface_drops = found->on_surface;
     }
   }
 }
