@@ -103,7 +103,8 @@ void add_cut(const OrientedBox& slab, const std::vector<Vec3>& corners, std::vec
   }
 }
 
-// What a counter's or table's slab is cut around.
+// What a counter's or table's slab is cut around, and the basins open cabinets under them
+// lose their top to: the scene's statics that other statics' shapes depend on.
 struct SlabCuts {
   std::vector<OrientedBox> basins;  // sinks set in a counter; what stands where its box reaches
   std::vector<OrientedBox>
