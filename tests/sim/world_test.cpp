@@ -582,6 +582,31 @@ TEST_F(WorldTest, WhatIsPutInABasinWhereSomethingLiesGoesBesideIt) {
   EXPECT_NEAR(knife.min_y(), sink.min_y(), 1e-9);
 }
 
+// What lies flat in a basin (a knife 1 cm high) does not push what is put over it aside:
+// that rests on it, where the basin's middle is (FloorPlan30's butter knife on a spoon).
+TEST_F(WorldTest, WhatIsPutInABasinOverCutleryRestsOnIt) {
+  const int start = world_.agent().rotation;
+  face(180);
+  EXPECT_OK(act(ActionType::kPickupObject, kCup));
+  face(start);
+  EXPECT_OK(act(ActionType::kPutObject, kCounter));
+  world_.mutable_object(index(kKnife)).box.half_extents.y() = 0.005;
+  EXPECT_OK(act(ActionType::kPickupObject, kKnife));
+  face(180);
+  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  face(start);
+  EXPECT_OK(act(ActionType::kPickupObject, kApple));
+  face(180);
+  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  const OrientedBox& sink = object(kSinkBasin).box;
+  const OrientedBox& knife = object(kKnife).box;
+  const OrientedBox& apple = object(kApple).box;
+  EXPECT_NEAR(knife.min_y(), sink.min_y(), 1e-9);
+  EXPECT_NEAR(apple.min_y(), knife.max_y(), 1e-9);
+  EXPECT_NEAR(apple.center.x(), knife.center.x(), 1e-9);
+  EXPECT_NEAR(apple.center.z(), knife.center.z(), 1e-9);
+}
+
 // The sink basin is 0.6 m wide and 0.5 m deep: a 0.56 m knife held pointing into it is
 // turned a quarter to lie across it; one held across it stays as it is.
 TEST_F(WorldTest, WhatDoesNotFitABasinLengthwiseIsTurnedAQuarter) {

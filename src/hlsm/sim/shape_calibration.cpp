@@ -390,16 +390,20 @@ Vec3 median_point(const std::vector<Vec3>& points) {
 }
 
 // Where an object the expert put in `receptacle` lies (its box's centre), from its bbox
-// at the next interaction with it: on the plane it was put at in a basin, and for a slice
-// in a fridge where its box on that plane projects like the bbox (the shelf the placement
-// chose tells its depth, its box alone does not); else, for round objects, at the depth
+// at the next interaction with it: in a basin on the plane of its floor, and for a slice
+// in a fridge where its box on the plane it was put at projects like the bbox (the shelf the
+// placement chose tells its depth, its box alone does not); else, for round objects, at the depth
 // their apparent size gives, and for other objects but slices at the depth their
 // projection gives; nullopt where none tells.
 std::optional<Vec3> locate_put_object(const SimObject& object, const SimObject& receptacle,
                                       const AgentState& agent, const AlfredBbox& bbox) {
   const double y = object.box.center.y();
   if (is_basin_type(receptacle.type)) {
-    return on_plane_from_bbox(y, agent, bbox);
+    // On the basin's floor even where the placement laid it on cutlery: where a drop point
+    // puts things is the replay's to decide, the sample's plane is the floor's.
+    const OrientedBox& r = receptacle.box;
+    const double rest = -r.half_extents.y() + object.box.extent_along(r.axes).y();
+    return on_plane_from_bbox(r.to_world(Vec3(0.0, rest, 0.0)).y(), agent, bbox);
   }
   if (is_round(object.type)) {
     return located_from_bbox(object.box, agent, bbox);

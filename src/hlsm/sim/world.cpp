@@ -50,6 +50,9 @@ constexpr double kCollisionSlack = 0.02;
 // Where AI2-THOR skips an occupied spawn point, ALFRED's frames show the object beside the
 // occupant at the same depth from the agent: a step in depth costs as much as five across.
 constexpr double kDepthCost = 25.0;
+// In a basin, what lies flat (cutlery: boxes under 2 cm high) does not take a spawn point:
+// what is put over it rests on it (FloorPlan30's butter knife on a spoon in ALFRED's frame).
+constexpr double kFlatHalfHeight = 0.01;
 constexpr int kFreePointSteps = 48;  // per axis, over the container's floor
 
 Placement placement_of(std::string_view type) {
@@ -590,15 +593,25 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
   // centimetres higher or lower (FloorPlan16's apple 3 cm above a butter knife's bottom):
   // there boxes collide by their horizontal extents alone.
   const bool basin = placement_of(objects_[container].type) == Placement::kBowl;
+  const auto flat = [&](const std::pair<Vec3, Vec3>& other) {
+    return basin && other.second.y() < kFlatHalfHeight;
+  };
   const auto collides = [&](const Vec3& c) {
     return std::any_of(lying.begin(), lying.end(), [&](const std::pair<Vec3, Vec3>& other) {
       const Vec3 gap = (c - other.first).cwiseAbs() - (half + other.second);
       const double nearest = basin ? std::max(gap.x(), gap.z()) : gap.maxCoeff();
-      return nearest < -kCollisionSlack;
+      return !flat(other) && nearest < -kCollisionSlack;
     });
   };
   if (!collides(preferred)) {
-    return preferred;
+    Vec3 on = preferred;
+    for (const auto& other : lying) {
+      const Vec3 gap = (preferred - other.first).cwiseAbs() - (half + other.second);
+      if (flat(other) && std::max(gap.x(), gap.z()) < 0.0) {
+        on.y() = std::max(on.y(), other.first.y() + other.second.y() + half.y());
+      }
+    }
+    return on;
   }
   // The agent's horizontal forward direction, in the container's frame.
   const Vec3 forward = r.axes.transpose() * agent_.forward();
