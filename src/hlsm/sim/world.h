@@ -188,7 +188,7 @@ class World {
   std::optional<Vec3> placement(int object, int receptacle) const;
   // Where in a container or basin `object` (half extents `half` in its frame, its centre
   // within `room` of the middle) goes when `preferred` (in the container's frame) would cut
-  // into what already lies there.
+  // into what already lies there; in a basin, on top of the flat things under it.
   Vec3 beside_what_lies_there(int object, int container, const Vec3& preferred, const Vec3& half,
                               const Vec3& room) const;
 
