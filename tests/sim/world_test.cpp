@@ -74,6 +74,16 @@ class WorldTest : public ::testing::Test {
     EXPECT_OK(act(ActionType::kPutObject, container));
   }
 
+  // Picks up `id` (from the counter the agent faces), puts it into the sink basin behind
+  // and turns back.
+  void put_into_the_sink(const std::string& id) {
+    const int start = world_.agent().rotation;
+    EXPECT_OK(act(ActionType::kPickupObject, id));
+    face(180);
+    EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+    face(start);
+  }
+
   const WorldObject& snapshot_object(const WorldSnapshot& s, const std::string& id) const {
     const auto it = std::find_if(s.objects.begin(), s.objects.end(),
                                  [&](const WorldObject& o) { return o.object_id == id; });
@@ -553,9 +563,7 @@ TEST_F(WorldTest, PutOnTheCounterRecordsTheReceptacle) {
 }
 
 TEST_F(WorldTest, PutIntoTheSinkBasinRestsOnItsBottom) {
-  EXPECT_OK(act(ActionType::kPickupObject, kApple));
-  face(180);
-  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  put_into_the_sink(kApple);
   EXPECT_EQ(object(kApple).parent, index(kSinkBasin));
   EXPECT_NEAR(object(kApple).box.min_y(), object(kSinkBasin).box.min_y(), 1e-9);
 }
@@ -563,15 +571,9 @@ TEST_F(WorldTest, PutIntoTheSinkBasinRestsOnItsBottom) {
 // In a basin things rest on its curved bottom a few centimetres apart in height: what is
 // put where something lies goes beside it even where their boxes do not meet vertically.
 TEST_F(WorldTest, WhatIsPutInABasinWhereSomethingLiesGoesBesideIt) {
-  const int start = world_.agent().rotation;
-  EXPECT_OK(act(ActionType::kPickupObject, kApple));
-  face(180);
-  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  put_into_the_sink(kApple);
   world_.mutable_object(index(kApple)).box.center.y() += 0.05;
-  face(start);
-  EXPECT_OK(act(ActionType::kPickupObject, kKnife));
-  face(180);
-  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  put_into_the_sink(kKnife);
   const OrientedBox& sink = object(kSinkBasin).box;
   const OrientedBox& knife = object(kKnife).box;
   const OrientedBox& apple = object(kApple).box;
@@ -591,13 +593,8 @@ TEST_F(WorldTest, WhatIsPutInABasinOverCutleryRestsOnIt) {
   face(start);
   EXPECT_OK(act(ActionType::kPutObject, kCounter));
   world_.mutable_object(index(kKnife)).box.half_extents.y() = 0.005;
-  EXPECT_OK(act(ActionType::kPickupObject, kKnife));
-  face(180);
-  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
-  face(start);
-  EXPECT_OK(act(ActionType::kPickupObject, kApple));
-  face(180);
-  EXPECT_OK(act(ActionType::kPutObject, kSinkBasin));
+  put_into_the_sink(kKnife);
+  put_into_the_sink(kApple);
   const OrientedBox& sink = object(kSinkBasin).box;
   const OrientedBox& knife = object(kKnife).box;
   const OrientedBox& apple = object(kApple).box;
