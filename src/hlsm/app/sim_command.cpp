@@ -19,6 +19,7 @@
 #include "hlsm/sim/expert_replay.h"
 #include "hlsm/sim/frame_images.h"
 #include "hlsm/sim/renderer.h"
+#include "hlsm/sim/replay_text.h"
 #include "hlsm/sim/scene_library.h"
 
 namespace hlsm {
@@ -116,6 +117,7 @@ void run_replay(const SimOptions& o) {
     std::printf("mask agreement %.4f, mask IoU %.4f over %lld interactions\n",
                 running.mask_agreement(), running.mask_iou(), running.mask_interactions);
   }
+  std::fputs(replay_report_text(mode, episodes).c_str(), stdout);
   if (!o.json_path.empty()) {
     write_file_atomically(o.json_path, replay_report_json(o.split, mode, episodes, seconds) + "\n");
     std::printf("report written to %s\n", o.json_path.c_str());

@@ -6,6 +6,7 @@ add_library(hlsm_sim
   mesh.cpp
   receptacle_rules.cpp
   renderer.cpp
+  replay_text.cpp
   scene_asset.cpp
   scene_builder.cpp
   scene_library.cpp

@@ -26,6 +26,15 @@ Action expert_action(const LowAction& low) {
   return Action::with_object(*type, target);
 }
 
+const ReplayEpisode::MaskRecord* first_disagreement(const ReplayEpisode& episode) {
+  for (const auto& m : episode.mask_records) {
+    if (m.chosen_id != m.target_id) {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
 namespace {
 
 double ratio(long long a, long long b) {
@@ -208,6 +217,13 @@ std::string replay_report_json(const std::string& split, InteractMode mode,
                               {"object_id", x.object_id},
                               {"reason", std::string(failure_reason_name(x.reason))},
                               {"message", x.message}};
+      }
+      if (const ReplayEpisode::MaskRecord* m = first_disagreement(e)) {
+        f["first_disagreement"] = {{"step", m->step},
+                                   {"action", m->action},
+                                   {"target", m->target_id},
+                                   {"chosen", m->chosen_id},
+                                   {"iou", m->iou}};
       }
       failed.push_back(std::move(f));
     }

@@ -62,6 +62,10 @@ struct ReplayEpisode {
   bool goal_success() const { return goal.satisfied(); }
 };
 
+// The episode's first interaction whose recorded mask selects another object than the
+// recorded one (nullptr: none).
+const ReplayEpisode::MaskRecord* first_disagreement(const ReplayEpisode& episode);
+
 class Renderer;
 
 // Replays one trajectory (which must have a plan) on its scene. With a renderer, targets
