@@ -604,6 +604,20 @@ TEST_F(WorldTest, WhatIsPutInABasinOverCutleryRestsOnIt) {
   EXPECT_NEAR(apple.center.z(), knife.center.z(), 1e-9);
 }
 
+// What goes beside an occupant rests on the cutlery it lands over there, as at the
+// preferred point: the cup in the basin's middle sends the knife and then the apple aside,
+// to the same place.
+TEST_F(WorldTest, WhatGoesBesideInABasinRestsOnTheCutleryThere) {
+  world_.mutable_object(index(kKnife)).box.half_extents.y() = 0.005;
+  put_into_the_sink(kKnife);
+  put_into_the_sink(kApple);
+  const OrientedBox& knife = object(kKnife).box;
+  const OrientedBox& apple = object(kApple).box;
+  ASSERT_TRUE(footprints_overlap(knife, apple));
+  EXPECT_NEAR(knife.min_y(), object(kSinkBasin).box.min_y(), 1e-9);
+  EXPECT_NEAR(apple.min_y(), knife.max_y(), 1e-9);
+}
+
 // The sink basin is 0.6 m wide and 0.5 m deep: a 0.56 m knife held pointing into it is
 // turned a quarter to lie across it; one held across it stays as it is.
 TEST_F(WorldTest, WhatDoesNotFitABasinLengthwiseIsTurnedAQuarter) {

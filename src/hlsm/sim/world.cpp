@@ -603,15 +603,18 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
       return !flat(other) && nearest < -kCollisionSlack;
     });
   };
-  if (!collides(preferred)) {
-    Vec3 on = preferred;
+  // Where the object goes, on top of the flat things under it there.
+  const auto resting_at = [&](Vec3 c) {
     for (const auto& other : lying) {
-      const Vec3 gap = (preferred - other.first).cwiseAbs() - (half + other.second);
+      const Vec3 gap = (c - other.first).cwiseAbs() - (half + other.second);
       if (flat(other) && std::max(gap.x(), gap.z()) < 0.0) {
-        on.y() = std::max(on.y(), other.first.y() + other.second.y() + half.y());
+        c.y() = std::max(c.y(), other.first.y() + other.second.y() + half.y());
       }
     }
-    return on;
+    return c;
+  };
+  if (!collides(preferred)) {
+    return resting_at(preferred);
   }
   // The agent's horizontal forward direction, in the container's frame.
   const Vec3 forward = r.axes.transpose() * agent_.forward();
@@ -630,7 +633,7 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
       }
     }
   }
-  return best;
+  return resting_at(best);
 }
 
 StepResult World::put(int receptacle) {
