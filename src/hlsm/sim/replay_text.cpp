@@ -8,10 +8,11 @@ namespace hlsm {
 
 namespace {
 
+// printf into a string of whatever length it takes (failure messages run long).
 template <typename... Values>
 std::string formatted(const char* format, Values... values) {
-  char line[512];
-  std::snprintf(line, sizeof line, format, values...);
+  std::string line(static_cast<std::size_t>(std::snprintf(nullptr, 0, format, values...)), '\0');
+  std::snprintf(line.data(), line.size() + 1, format, values...);
   return line;
 }
 
