@@ -3,7 +3,9 @@
 
 #include "hlsm/sim/mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -57,6 +59,43 @@ TEST(Mesh, AnOpenTopCylinderHasNoUpwardCap) {
   for (const Vertex& v : open) {
     EXPECT_LT(v.normal[1], 0.99f) << "a face looks up";
   }
+}
+
+// The calibration judges a shape by the bbox of its outline's projection: along any
+// direction, the outline reaches exactly as far as the drawn mesh does.
+TEST(Mesh, OutlinePointsReachAsFarAsTheDrawnMesh) {
+  const OrientedBox box = turned_box(Vec3(0.03, 0.06, 0.03));
+  const auto reach = [](const std::vector<Vec3>& points, const Vec3& d) {
+    double most = -1e30;
+    for (const Vec3& p : points) {
+      most = std::max(most, p.dot(d));
+    }
+    return most;
+  };
+  for (const Shape shape : {Shape::kEllipsoid, Shape::kCylinder, Shape::kOpenCylinder}) {
+    std::vector<Vertex> mesh;
+    if (shape == Shape::kEllipsoid) {
+      add_ellipsoid(&mesh, box, 1, 1);
+    } else {
+      add_cylinder(&mesh, box, 1, 1, shape == Shape::kOpenCylinder);
+    }
+    std::vector<Vec3> vertices;
+    for (const Vertex& v : mesh) {
+      vertices.emplace_back(v.position[0], v.position[1], v.position[2]);
+    }
+    const std::vector<Vec3> outline = outline_points(box, shape);
+    for (const Vec3& d : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(1, 1, 1).normalized(),
+                          Vec3(-0.3, 0.2, 0.9).normalized()}) {
+      EXPECT_NEAR(reach(outline, d), reach(vertices, d), 1e-6) << static_cast<int>(shape);
+    }
+  }
+  // A cylinder's outline is narrower than its box's corners on the diagonal; a box's is them.
+  const Vec3 diagonal = box.axes * Vec3(1, 0, 1).normalized();
+  const auto corners = box.corners();
+  const std::vector<Vec3> corner_list(corners.begin(), corners.end());
+  EXPECT_LT(reach(outline_points(box, Shape::kCylinder), diagonal),
+            reach(corner_list, diagonal) - 0.01);
+  EXPECT_EQ(outline_points(box, Shape::kBox).size(), 8U);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "hlsm/core/ontology.h"
 #include "hlsm/core/paths.h"
+#include "hlsm/sim/mesh.h"
 #include "hlsm/sim/scene_asset.h"
 #include "hlsm/sim/scene_library.h"
 
@@ -46,6 +47,15 @@ TEST(ProjectedBboxIou, RefusesABoxBehindTheCamera) {
   Ahead a;
   a.box.center.z() = a.agent.z - 1.0;
   EXPECT_LT(projected_bbox_iou(a.box, a.agent, AlfredBbox{0, 1, 299, 300}), 0.0);
+}
+
+// A cylinder standing in the cube: its sides, seen at its middle's depth, project narrower
+// than the cube's near face; only its rims' nearest points reach as high and low.
+TEST(ProjectedPointsIou, JudgesACylinderByItsOutlineNotItsBox) {
+  const Ahead a;
+  const AlfredBbox cylinder{126, 125, 173, 176};
+  EXPECT_GT(projected_points_iou(outline_points(a.box, Shape::kCylinder), a.agent, cylinder), 0.97);
+  EXPECT_LT(projected_bbox_iou(a.box, a.agent, cylinder), 0.95);
 }
 
 SceneAsset one_knife_and_one_apple() {
@@ -164,6 +174,9 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   const auto iou = knife.at("mean_bbox_iou_by_quarter_turn").get<std::vector<double>>();
   EXPECT_GT(knife.at("mean_bbox_iou_turned_and_moved").get<double>(), iou[0] + 0.3);
   EXPECT_GT(calibration.at("placed_bbox_iou").at("Microwave").at("samples").get<int>(), 100);
+  // Judged by the cylinder drawn in it, a salt shaker's box is slimmed: its model is
+  // thinner than the box 5.0's metadata gives it.
+  EXPECT_LT(calibration.at("movable_shapes").at("SaltShaker").at("girth").get<double>(), 1.0);
   // Basins' walls are lowered to where the recorded bboxes show their masks end.
   for (const char* type : {"SinkBasin", "BathtubBasin"}) {
     const auto& rim = calibration.at("basin_rims").at(type);

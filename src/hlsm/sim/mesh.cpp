@@ -70,20 +70,57 @@ void add_box(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t inst
   }
 }
 
+namespace {
+
+// A point of the unit sphere at ring i (0 at the bottom pole) and segment j.
+Vec3 unit_sphere_point(int i, int j) {
+  const double polar = M_PI * i / kEllipsoidRings;
+  const double around = 2.0 * M_PI * j / kRoundSegments;
+  return Vec3(std::sin(polar) * std::cos(around), -std::cos(polar),
+              std::sin(polar) * std::sin(around));
+}
+
+// Containers stand upright; other shapes run along the axis with the roundest section,
+// the most upright one among near equals (a squat candle stands).
+int cylinder_axis(const OrientedBox& box, bool open_top) {
+  const Vec3& h = box.half_extents;
+  int axis = 1;
+  double best = 1e30;
+  for (int a = 0; a < 3; ++a) {
+    const double b = h[(a + 1) % 3];
+    const double c = h[(a + 2) % 3];
+    const double upright = std::abs(box.axes(1, a));
+    const double unlike = open_top ? 0.0 : std::abs(b - c) / std::max({b, c, 1e-6});
+    const double score = unlike - 0.05 * upright;
+    if (score < best) {
+      best = score;
+      axis = a;
+    }
+  }
+  return axis;
+}
+
+// A point of the cylinder along `axis` inscribed in half extents `h`, in the box's frame:
+// `angle` around the axis, `along` (-1 … 1) of the way from one end to the other.
+Vec3 cylinder_point(const Vec3& h, int axis, double angle, double along) {
+  const int u = (axis + 1) % 3;
+  const int v = (axis + 2) % 3;
+  Vec3 p;
+  p[axis] = along * h[axis];
+  p[u] = std::cos(angle) * h[u];
+  p[v] = std::sin(angle) * h[v];
+  return p;
+}
+
+}  // namespace
+
 void add_ellipsoid(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t instance,
                    std::int32_t cls) {
-  // A point of the unit sphere at ring i (0 at the bottom pole) and segment j.
-  const auto unit = [](int i, int j) {
-    const double polar = M_PI * i / kEllipsoidRings;
-    const double around = 2.0 * M_PI * j / kRoundSegments;
-    return Vec3(std::sin(polar) * std::cos(around), -std::cos(polar),
-                std::sin(polar) * std::sin(around));
-  };
   const Vec3& h = box.half_extents;
   for (int i = 0; i < kEllipsoidRings; ++i) {
     for (int j = 0; j < kRoundSegments; ++j) {
-      const std::array<Vec3, 4> u = {unit(i, j), unit(i + 1, j), unit(i + 1, j + 1),
-                                     unit(i, j + 1)};
+      const std::array<Vec3, 4> u = {unit_sphere_point(i, j), unit_sphere_point(i + 1, j),
+                                     unit_sphere_point(i + 1, j + 1), unit_sphere_point(i, j + 1)};
       std::array<Vec3, 4> p;
       for (int k = 0; k < 4; ++k) {
         p[k] = box.to_world(u[k].cwiseProduct(h));
@@ -99,29 +136,11 @@ void add_ellipsoid(std::vector<Vertex>* out, const OrientedBox& box, std::int32_
 void add_cylinder(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t instance,
                   std::int32_t cls, bool open_top) {
   const Vec3& h = box.half_extents;
-  // Containers stand upright; other shapes run along the axis with the roundest section,
-  // the most upright one among near equals (a squat candle stands).
-  int axis = 1;
-  double best = 1e30;
-  for (int a = 0; a < 3; ++a) {
-    const double b = h[(a + 1) % 3];
-    const double c = h[(a + 2) % 3];
-    const double upright = std::abs(box.axes(1, a));
-    const double unlike = open_top ? 0.0 : std::abs(b - c) / std::max({b, c, 1e-6});
-    const double score = unlike - 0.05 * upright;
-    if (score < best) {
-      best = score;
-      axis = a;
-    }
-  }
+  const int axis = cylinder_axis(box, open_top);
   const int u = (axis + 1) % 3;
   const int v = (axis + 2) % 3;
   const auto local = [&](double angle, double along) {
-    Vec3 p;
-    p[axis] = along * h[axis];
-    p[u] = std::cos(angle) * h[u];
-    p[v] = std::sin(angle) * h[v];
-    return p;
+    return cylinder_point(h, axis, angle, along);
   };
   const Vec3 up = box.axes.col(axis);
   for (int j = 0; j < kRoundSegments; ++j) {
@@ -149,6 +168,33 @@ void add_cylinder(std::vector<Vertex>* out, const OrientedBox& box, std::int32_t
                n, instance, cls);
     }
   }
+}
+
+std::vector<Vec3> outline_points(const OrientedBox& box, Shape shape) {
+  const Vec3& h = box.half_extents;
+  std::vector<Vec3> points;
+  if (shape == Shape::kEllipsoid) {
+    points.push_back(box.to_world(Vec3(0.0, -h.y(), 0.0)));
+    points.push_back(box.to_world(Vec3(0.0, h.y(), 0.0)));
+    for (int i = 1; i < kEllipsoidRings; ++i) {
+      for (int j = 0; j < kRoundSegments; ++j) {
+        points.push_back(box.to_world(unit_sphere_point(i, j).cwiseProduct(h)));
+      }
+    }
+    return points;
+  }
+  if (shape == Shape::kCylinder || shape == Shape::kOpenCylinder) {
+    const int axis = cylinder_axis(box, shape == Shape::kOpenCylinder);
+    for (double end : {-1.0, 1.0}) {
+      for (int j = 0; j < kRoundSegments; ++j) {
+        points.push_back(
+            box.to_world(cylinder_point(h, axis, 2.0 * M_PI * j / kRoundSegments, end)));
+      }
+    }
+    return points;
+  }
+  const auto corners = box.corners();
+  return {corners.begin(), corners.end()};
 }
 
 }  // namespace hlsm

@@ -48,6 +48,10 @@ enum class Shape { kBox, kSlab, kBasin, kEllipsoid, kCylinder, kOpenCylinder };
 
 Shape shape_of(std::string_view type);
 
+// Points whose projection bounds the drawn shape's: a box's corners, the rims of a
+// cylinder, the rings and poles of an ellipsoid (others: their box's corners).
+std::vector<Vec3> outline_points(const OrientedBox& box, Shape shape);
+
 // Segments around an ellipsoid or a cylinder, and rings of an ellipsoid.
 inline constexpr int kRoundSegments = 16;
 inline constexpr int kEllipsoidRings = 8;

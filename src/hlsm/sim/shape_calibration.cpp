@@ -203,7 +203,10 @@ void turn_movables(SceneAsset* asset, const std::map<std::string, int>& quarter_
   }
 }
 
-double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
+namespace {
+
+template <typename Points>
+double bbox_iou_of_points(const Points& points, const AgentState& agent,
                           const AlfredBbox& recorded) {
   const Vec3 camera = agent.camera_position();
   const Mat3 axes = agent.camera_axes();
@@ -211,8 +214,8 @@ double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
   double v0 = 1e9;
   double u1 = -1e9;
   double v1 = -1e9;
-  for (const Vec3& corner : box.corners()) {
-    const auto pixel = pixel_of(axes.transpose() * (corner - camera));
+  for (const Vec3& point : points) {
+    const auto pixel = pixel_of(axes.transpose() * (point - camera));
     if (!pixel) {
       return -1.0;
     }
@@ -236,6 +239,18 @@ double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
   const double both = iw * ih;
   const double either = (u1 - u0) * (v1 - v0) + (r1 - r0) * (s1 - s0) - both;
   return either > 0.0 ? both / either : 0.0;
+}
+
+}  // namespace
+
+double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
+                          const AlfredBbox& recorded) {
+  return bbox_iou_of_points(box.corners(), agent, recorded);
+}
+
+double projected_points_iou(const std::vector<Vec3>& points, const AgentState& agent,
+                            const AlfredBbox& recorded) {
+  return bbox_iou_of_points(points, agent, recorded);
 }
 
 namespace {
@@ -955,8 +970,11 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
     ShapeFit& fit = calibration.by_type[type];
     // The box moved (its centre's horizontal offset from the pivot scaled by `reach`, and
     // lifted), slimmed (its two smaller half extents scaled by `girth`: a knife's box is
-    // thicker than its blade) and made lower (`stature`: a salt shaker's box is taller than
-    // what the recorded bboxes show).
+    // thicker than its blade, a salt shaker's wider than the cylinder the bboxes show) and
+    // made lower (`stature`: a remote's box is taller than what the bboxes show), each
+    // judged by the bbox of the shape the renderer draws in the box: an ellipsoid's or a
+    // cylinder's is narrower than its box's, which the fit must not make up for.
+    const Shape drawn = shape_of(type);
     const auto mean_iou = [&](double reach, double lift, double girth, double stature) {
       double sum = 0.0;
       for (const UntouchedSample& x : samples) {
@@ -967,7 +985,7 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
         box.center.y() += lift;
         box.half_extents = slimmed(box.half_extents, girth);
         box = statured(box, stature);
-        sum += std::max(0.0, projected_bbox_iou(box, x.agent, x.bbox));
+        sum += std::max(0.0, projected_points_iou(outline_points(box, drawn), x.agent, x.bbox));
       }
       return sum / static_cast<double>(samples.size());
     };
@@ -983,22 +1001,18 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
         }
       }
     }
-    // Only for what is drawn as its box: an ellipsoid's or a cylinder's bbox is smaller
-    // than its box's, which the slimming and lowering would otherwise make up for.
-    if (shape_of(type) == Shape::kBox) {
-      for (double girth : kGirths) {
-        const double iou = mean_iou(fit.reach, fit.lift, girth, 1.0);
-        if (iou > best_iou) {
-          best_iou = iou;
-          fit.girth = girth;
-        }
+    for (double girth : kGirths) {
+      const double iou = mean_iou(fit.reach, fit.lift, girth, 1.0);
+      if (iou > best_iou) {
+        best_iou = iou;
+        fit.girth = girth;
       }
-      for (double stature : kStatures) {
-        const double iou = mean_iou(fit.reach, fit.lift, fit.girth, stature);
-        if (iou > best_iou) {
-          best_iou = iou;
-          fit.stature = stature;
-        }
+    }
+    for (double stature : kStatures) {
+      const double iou = mean_iou(fit.reach, fit.lift, fit.girth, stature);
+      if (iou > best_iou) {
+        best_iou = iou;
+        fit.stature = stature;
       }
     }
     if (static_cast<int>(samples.size()) < kMinCalibrationSamples ||

@@ -124,6 +124,10 @@ OrientedBox statured(const OrientedBox& box, double stature);
 // is behind the camera (the projection is then not a box).
 double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
                           const AlfredBbox& recorded);
+// The same for the bbox of points' projections (a drawn shape's outline_points); -1 when
+// one is behind the camera.
+double projected_points_iou(const std::vector<Vec3>& points, const AgentState& agent,
+                            const AlfredBbox& recorded);
 
 // Measures `calibration.untouched` and `.placed` on the given scenes.
 void measure_bbox_fidelity(const std::map<std::string, const SceneAsset*>& assets,
