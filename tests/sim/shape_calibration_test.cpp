@@ -1,5 +1,5 @@
-// Shape calibration: the projection of a box into the expert's camera, the turns and moves
-// applied to movable references, and (on the real data) that the fit turns knives.
+// Shape calibration: the turns and moves applied to movable references, and (on the real
+// data) that the fit turns knives.
 
 #include "hlsm/sim/shape_calibration.h"
 
@@ -11,52 +11,14 @@
 
 #include "hlsm/core/ontology.h"
 #include "hlsm/core/paths.h"
-#include "hlsm/sim/mesh.h"
 #include "hlsm/sim/scene_asset.h"
 #include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/slice_calibration.h"
 
 #include "test_support.h"
 
 namespace hlsm {
 namespace {
-
-// A 0.2 m cube 1 m ahead of a level camera: it spans 0.1 / 1 * f = 26 px either side.
-struct Ahead {
-  AgentState agent;
-  OrientedBox box;
-  Ahead() {
-    agent.horizon = 0;
-    box = OrientedBox::axis_aligned(agent.camera_position() + Vec3(0.0, 0.0, 1.1),
-                                    Vec3(0.1, 0.1, 0.1));
-  }
-};
-
-TEST(ProjectedBboxIou, MatchesTheBoxItsProjectionCovers) {
-  const Ahead a;
-  // The near face, 1.0 m away, covers 150 +- 25.98 px; ALFRED's bbox has rows + 1.
-  const AlfredBbox exact{124, 125, 175, 176};
-  EXPECT_GT(projected_bbox_iou(a.box, a.agent, exact), 0.95);
-  const AlfredBbox beside{0, 125, 40, 176};
-  EXPECT_DOUBLE_EQ(projected_bbox_iou(a.box, a.agent, beside), 0.0);
-  // Half of it: the left half of the box's columns.
-  const AlfredBbox left{124, 125, 149, 176};
-  EXPECT_NEAR(projected_bbox_iou(a.box, a.agent, left), 0.5, 0.03);
-}
-
-TEST(ProjectedBboxIou, RefusesABoxBehindTheCamera) {
-  Ahead a;
-  a.box.center.z() = a.agent.z - 1.0;
-  EXPECT_LT(projected_bbox_iou(a.box, a.agent, AlfredBbox{0, 1, 299, 300}), 0.0);
-}
-
-// A cylinder standing in the cube: its sides, seen at its middle's depth, project narrower
-// than the cube's near face; only its rims' nearest points reach as high and low.
-TEST(ProjectedPointsIou, JudgesACylinderByItsOutlineNotItsBox) {
-  const Ahead a;
-  const AlfredBbox cylinder{126, 125, 173, 176};
-  EXPECT_GT(projected_points_iou(outline_points(a.box, Shape::kCylinder), a.agent, cylinder), 0.97);
-  EXPECT_LT(projected_bbox_iou(a.box, a.agent, cylinder), 0.95);
-}
 
 SceneAsset one_knife_and_one_apple() {
   SceneAsset asset;
@@ -114,36 +76,6 @@ TEST(MoveMovables, MakesItLowerWithItsBottomWhereItWas) {
   move_movables(&asset, {{"Apple", {1.0, 0.0, 1.0, 0.5}}});
   EXPECT_TRUE(asset.movables[1].half_extents.isApprox(Vec3(0.04, 0.02, 0.04)));
   EXPECT_TRUE(asset.movables[1].pivot_to_center.isApprox(Vec3(0.0, 0.02, 0.0)));
-}
-
-TEST(TurnedRow, TurnsTheRowInMetresNotInFractions) {
-  // Slices 2 cm apart along x in a box twice as long along x as along z.
-  const Vec3 half(0.1, 0.05, 0.05);
-  SliceRow row;
-  row.first = Vec3(-0.3, 0.0, 0.0);
-  row.step = Vec3(0.2, 0.0, 0.0);
-  const SliceRow turned = turned_row(row, half, 1);
-  // A quarter turn takes +x to -z: the first slice 3 cm along +z, then 2 cm steps to -z.
-  EXPECT_TRUE(turned.first.cwiseProduct(half).isApprox(Vec3(0.0, 0.0, 0.03)));
-  EXPECT_TRUE(turned.step.cwiseProduct(half).isApprox(Vec3(0.0, 0.0, -0.02)));
-  const SliceRow round = turned_row(turned, half, 3);
-  EXPECT_TRUE(round.first.isApprox(row.first));
-  EXPECT_TRUE(round.step.isApprox(row.step));
-}
-
-TEST(TurnSliceRows, TurnsOnlyTheNamedTypesRows) {
-  SceneAsset asset = one_knife_and_one_apple();
-  asset.movables[1].half_extents = Vec3(0.05, 0.05, 0.05);
-  SliceRow row;
-  row.first = Vec3(-0.6, 0.0, 0.0);
-  row.step = Vec3(0.2, 0.0, 0.0);
-  asset.movables[1].slice_row = row;
-  turn_slice_rows(&asset, {{"Apple", 2}, {"Knife", 1}});
-  ASSERT_TRUE(asset.movables[1].slice_row);
-  EXPECT_TRUE(asset.movables[1].slice_row->first.isApprox(Vec3(0.6, 0.0, 0.0)));
-  EXPECT_TRUE(asset.movables[1].slice_row->step.isApprox(Vec3(-0.2, 0.0, 0.0)));
-  // The knife has no row to turn.
-  EXPECT_FALSE(asset.movables[0].slice_row);
 }
 
 TEST(LoweredTop, KeepsTheBottomAndTakesTheShareOffTheTop) {

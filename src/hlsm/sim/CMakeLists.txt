@@ -1,4 +1,6 @@
 add_library(hlsm_sim
+  bbox_geometry.cpp
+  calibration_support.cpp
   episode_setup.cpp
   expert_plan.cpp
   expert_replay.cpp
@@ -12,6 +14,7 @@ add_library(hlsm_sim
   scene_library.cpp
   shape_calibration.cpp
   sim_env.cpp
+  slice_calibration.cpp
   world.cpp
 )
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

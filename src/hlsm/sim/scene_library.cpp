@@ -13,6 +13,7 @@
 #include "hlsm/core/paths.h"
 #include "hlsm/sim/scene_builder.h"
 #include "hlsm/sim/shape_calibration.h"
+#include "hlsm/sim/slice_calibration.h"
 
 namespace hlsm {
 

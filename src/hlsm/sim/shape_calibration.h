@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hlsm/alfred/trajectory.h"
+#include "hlsm/sim/calibration_support.h"
 #include "hlsm/sim/scene_asset.h"
 #include "hlsm/sim/world.h"
 
@@ -79,10 +80,8 @@ struct ShapeCalibration {
   std::string to_json() const;
 };
 
-// A type needs this many samples, and its best turn must beat no turn by this margin of
-// mean bbox IoU, to be turned.
-inline constexpr int kMinCalibrationSamples = 8;
-inline constexpr double kMinIouGain = 0.05;
+// A type needs kMinCalibrationSamples samples, and its best turn must beat no turn by
+// kMinIouGain of mean bbox IoU (calibration_support.h), to be turned.
 // Reaches are searched among kReaches, lifts in kLiftStep steps up to kMaxLiftSteps either
 // way; a move must gain kMinLiftGain.
 inline constexpr std::array<double, 7> kReaches{-1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0};
@@ -120,15 +119,6 @@ Vec3 slimmed(const Vec3& half_extents, double girth);
 // `box` `stature` times as high, its bottom where it was (along the axis nearest the vertical).
 OrientedBox statured(const OrientedBox& box, double stature);
 
-// Bbox IoU of a box projected into an agent's camera with an ALFRED bbox; -1 when a corner
-// is behind the camera (the projection is then not a box).
-double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
-                          const AlfredBbox& recorded);
-// The same for the bbox of points' projections (a drawn shape's outline_points); -1 when
-// one is behind the camera.
-double projected_points_iou(const std::vector<Vec3>& points, const AgentState& agent,
-                            const AlfredBbox& recorded);
-
 // Measures `calibration.untouched` and `.placed` on the given scenes.
 void measure_bbox_fidelity(const std::map<std::string, const SceneAsset*>& assets,
                            const std::vector<const Trajectory*>& trajectories,
@@ -154,51 +144,6 @@ struct DropPoints {
 std::map<std::string, std::map<std::string, DropPoints>> calibrate_drop_points(
     const std::map<std::string, const SceneAsset*>& assets,
     const std::vector<const Trajectory*>& trajectories);
-
-// Slice rows (MovableReference::slice_row) per sliceable type, from where ALFRED's
-// recorded bboxes show each slice the expert picks before anything moved it: the ray
-// through the bbox's centre meets the whole's centre height there. The row runs through
-// the medians of slice numbers with kMinSliceSamples; it is kept where it makes the slice
-// whose centre projects nearest the recorded bbox's centre the recorded one kMinIouGain
-// more often than the default cut.
-inline constexpr int kMinSliceSamples = 5;
-struct SliceOffset {
-  int samples = 0;
-  Vec3 offset = Vec3::Zero();  // median, in the whole box's frame / its half extents
-  Vec3 spread = Vec3::Zero();  // median absolute deviation
-};
-struct SliceFit {
-  int samples = 0;  // fresh slice pickups
-  std::map<int, SliceOffset> offsets;
-  std::optional<SliceRow> row;
-  double agreement_before = 0.0;  // nearest slice is the recorded one, default cut
-  double agreement = 0.0;         // the same with the fitted row
-  // Per floor plan, whether the nearest slice is the recorded one with the fitted row.
-  std::map<std::string, std::vector<int>> hits_by_plan;
-};
-// Gives every movable reference of a fitted type its fit's row (none where it has none).
-void lay_slice_rows(SceneAsset* asset, const std::map<std::string, SliceFit>& fits);
-std::map<std::string, SliceFit> calibrate_slice_rows(
-    const std::map<std::string, const SceneAsset*>& assets,
-    const std::vector<const Trajectory*>& trajectories);
-std::string slice_fits_json(const std::map<std::string, SliceFit>& fits);
-
-// `row` (in fractions of `half_extents`) turned `quarter_turns` quarters about the vertical.
-SliceRow turned_row(const SliceRow& row, const Vec3& half_extents, int quarter_turns);
-// Turns the slice rows of the listed types by their quarter turns.
-void turn_slice_rows(SceneAsset* asset, const std::map<std::string, int>& quarter_turns);
-// Per floor plan, the sliceable types whose slices lie in a row turned from the type's: the
-// type's row fits the slices of most scenes, yet a scene's model may be cut along another
-// axis (FloorPlan5's tomatoes: 1 of 9 fresh slice pickups nearest the row's slice, 9 of 9
-// with the row turned a quarter). With kMinCalibrationSamples fresh slice pickups, the
-// quarter turn (1, 2 or 3) of the row that makes the nearest slice the recorded one
-// kMinIouGain more often and for kMinSliceTurnGain more pickups, for turn_slice_rows.
-// `assets` carry the rows of `fits`; `report` gets the fits as JSON.
-inline constexpr int kMinSliceTurnGain = 2;
-std::map<std::string, std::map<std::string, int>> calibrate_scene_slice_turns(
-    const std::map<std::string, const SceneAsset*>& assets,
-    const std::vector<const Trajectory*>& trajectories, const std::map<std::string, SliceFit>& fits,
-    std::string* report);
 
 // The movable types whose posed boxes float over the surfaces they start on: over every
 // trajectory's reset, the height of each box's bottom above the top of the static surface
