@@ -5,9 +5,10 @@
 // 5.0 meshes are modelled turned a quarter about their vertical relative to the 2.1 ones
 // (a knife along x instead of z), so a 2.1 pose turns them the wrong way. Every interaction
 // with a movable object that has not been touched yet shows it where its recorded pose put
-// it: projecting its box into the expert's camera and comparing with the recorded bbox
-// tells, per object type, the quarter turn that makes the shapes match, and where the 5.0
-// box sits against the 2.1 pose's pivot.
+// it: projecting its box (for the moves, the shape the renderer draws in it) into the
+// expert's camera and comparing with the recorded bbox tells, per object type, the quarter
+// turn that makes the shapes match, and where and how large the 5.0 box sits against the
+// 2.1 pose's pivot.
 
 #include <array>
 #include <map>
