@@ -15,10 +15,14 @@ SceneCopies changed_copies(const std::map<std::string, const SceneAsset*>& asset
   return out;
 }
 
+namespace {
+
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
+
+}  // namespace
 
 Vec3 median_point(const std::vector<Vec3>& points) {
   Vec3 m;

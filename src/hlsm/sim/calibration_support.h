@@ -28,7 +28,6 @@ struct SceneCopies {
 SceneCopies changed_copies(const std::map<std::string, const SceneAsset*>& assets,
                            const std::function<void(SceneAsset*)>& change);
 
-double median(std::vector<double> v);
 // The median of each coordinate.
 Vec3 median_point(const std::vector<Vec3>& points);
 
