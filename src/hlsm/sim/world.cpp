@@ -596,18 +596,22 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
   const auto flat = [&](const std::pair<Vec3, Vec3>& other) {
     return basin && other.second.y() < kFlatHalfHeight;
   };
+  // Per axis, how far apart the object at `c` and what lies there are (negative: overlap).
+  const auto gap = [&](const Vec3& c, const std::pair<Vec3, Vec3>& other) -> Vec3 {
+    return (c - other.first).cwiseAbs() - (half + other.second);
+  };
   const auto collides = [&](const Vec3& c) {
     return std::any_of(lying.begin(), lying.end(), [&](const std::pair<Vec3, Vec3>& other) {
-      const Vec3 gap = (c - other.first).cwiseAbs() - (half + other.second);
-      const double nearest = basin ? std::max(gap.x(), gap.z()) : gap.maxCoeff();
+      const Vec3 g = gap(c, other);
+      const double nearest = basin ? std::max(g.x(), g.z()) : g.maxCoeff();
       return !flat(other) && nearest < -kCollisionSlack;
     });
   };
   // Where the object goes, on top of the flat things under it there.
   const auto resting_at = [&](Vec3 c) {
     for (const auto& other : lying) {
-      const Vec3 gap = (c - other.first).cwiseAbs() - (half + other.second);
-      if (flat(other) && std::max(gap.x(), gap.z()) < 0.0) {
+      const Vec3 g = gap(c, other);
+      if (flat(other) && std::max(g.x(), g.z()) < 0.0) {
         c.y() = std::max(c.y(), other.first.y() + other.second.y() + half.y());
       }
     }
