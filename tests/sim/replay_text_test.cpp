@@ -38,10 +38,24 @@ TEST(ReplayText, ListsEachFailedEpisodeByItsFirstMaskDisagreement) {
   EXPECT_NE(text.find("bathroom         1  1.0000  1.0000"), std::string::npos) << text;
   EXPECT_NE(text.find("kitchen          1  0.0000  0.3333"), std::string::npos) << text;
   EXPECT_NE(text.find("1 failed episode, by"), std::string::npos) << text;
-  EXPECT_NE(text.find("b/trial_2: step 7 PickupObject Knife|2: the mask selects Spoon|3"),
+  EXPECT_NE(text.find("b/trial_2: step 7 PickupObject Knife|2: the mask selects Spoon|3 (the "
+                      "recorded object's mask IoU 0.25); then step 9 PutObject Fridge|5 failed: "
+                      "hidden\n"),
             std::string::npos)
       << text;
   EXPECT_EQ(text.find("a/trial_1"), std::string::npos) << text;
+}
+
+TEST(ReplayText, ByMaskAFailureAtTheDisagreementIsNotNamedTwice) {
+  ReplayEpisode failed = episode("c/trial_3", RoomType::kKitchen, 0, 1);
+  failed.mask_records = {record(4, "Knife|2", "CounterTop|6")};
+  failed.failures.push_back(
+      {4, "PickupObject", "CounterTop|6", FailureReason::kNotPickupable, "can't be picked up"});
+  const std::string text = replay_report_text(InteractMode::kMask, {failed});
+  EXPECT_NE(text.find("the mask selects CounterTop|6 (the recorded object's mask IoU 0.25)\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("then"), std::string::npos) << text;
 }
 
 TEST(ReplayText, ByObjectIdListsTheFirstFailedActionAndCapsTheList) {

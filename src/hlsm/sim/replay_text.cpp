@@ -16,19 +16,29 @@ std::string formatted(const char* format, Values... values) {
   return line;
 }
 
-// What first went wrong in a failed episode, in one line.
+std::string failed_action(const ReplayFailure& f) {
+  return formatted("step %d %s %s failed: %s", f.step, f.action.c_str(), f.object_id.c_str(),
+                   f.message.c_str());
+}
+
+// What first went wrong in a failed episode, in one line. By mask, a disagreement need not
+// fail the episode where it happens (a slice picked beside the recorded one still goes on),
+// so the first failed action is named too when it comes later.
 std::string first_trouble(InteractMode mode, const ReplayEpisode& e) {
   if (mode == InteractMode::kMask) {
     if (const ReplayEpisode::MaskRecord* m = first_disagreement(e)) {
       const std::string chosen = m->chosen_id.empty() ? "nothing" : m->chosen_id;
-      return formatted("step %d %s %s: the mask selects %s (the recorded object's mask IoU %.2f)",
-                       m->step, m->action.c_str(), m->target_id.c_str(), chosen.c_str(), m->iou);
+      std::string line =
+          formatted("step %d %s %s: the mask selects %s (the recorded object's mask IoU %.2f)",
+                    m->step, m->action.c_str(), m->target_id.c_str(), chosen.c_str(), m->iou);
+      if (!e.failures.empty() && e.failures.front().step > m->step) {
+        line += "; then " + failed_action(e.failures.front());
+      }
+      return line;
     }
   }
   if (!e.failures.empty()) {
-    const ReplayFailure& f = e.failures.front();
-    return formatted("step %d %s %s failed: %s", f.step, f.action.c_str(), f.object_id.c_str(),
-                     f.message.c_str());
+    return failed_action(e.failures.front());
   }
   return formatted("goal conditions %d of %d, no action failed", e.goal.met, e.goal.total);
 }
