@@ -46,9 +46,10 @@ std::optional<Vec3> on_plane_from_bbox(double y, const AgentState& agent, const 
 
 namespace {
 
+// With `hidden_below`, the recorded bbox's bottom row hides what projects below it.
 template <typename Points>
-double bbox_iou_of_points(const Points& points, const AgentState& agent,
-                          const AlfredBbox& recorded) {
+double bbox_iou_of_points(const Points& points, const AgentState& agent, const AlfredBbox& recorded,
+                          bool hidden_below = false) {
   const Vec3 camera = agent.camera_position();
   const Mat3 axes = agent.camera_axes();
   double u0 = 1e9;
@@ -75,6 +76,12 @@ double bbox_iou_of_points(const Points& points, const AgentState& agent,
   const double r1 = recorded[2] + 1.0;
   const double s0 = recorded[1] - 1.0;
   const double s1 = recorded[3];
+  if (hidden_below) {
+    if (v1 < s1) {
+      return -1.0;
+    }
+    v1 = std::max(v0, s1);
+  }
   const double iw = std::max(0.0, std::min(u1, r1) - std::max(u0, r0));
   const double ih = std::max(0.0, std::min(v1, s1) - std::max(v0, s0));
   const double both = iw * ih;
@@ -92,6 +99,16 @@ double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
 double projected_points_iou(const std::vector<Vec3>& points, const AgentState& agent,
                             const AlfredBbox& recorded) {
   return bbox_iou_of_points(points, agent, recorded);
+}
+
+bool hidden_below(const AlfredBbox& b) {
+  const bool at_border = b[0] <= 0 || b[1] <= 1 || b[2] >= kFrameWidth - 1 || b[3] >= kFrameHeight;
+  return !at_border && (b[2] - b[0] + 1) >= kMinHiddenAspect * (b[3] - b[1] + 1);
+}
+
+double projected_bbox_iou_hidden_below(const OrientedBox& box, const AgentState& agent,
+                                       const AlfredBbox& recorded) {
+  return bbox_iou_of_points(box.corners(), agent, recorded, true);
 }
 
 }  // namespace hlsm

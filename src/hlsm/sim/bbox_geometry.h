@@ -47,4 +47,16 @@ double projected_bbox_iou(const OrientedBox& box, const AgentState& agent,
 double projected_points_iou(const std::vector<Vec3>& points, const AgentState& agent,
                             const AlfredBbox& recorded);
 
+// Whether a recorded bbox, away from the image's border, is a line at least
+// kMinHiddenAspect times as wide as tall: the top of an object whose rest an edge in front
+// of it hides (FloorPlan27's fridge shows slices as 2-3 pixel lines along one row, a shelf's
+// edge, where a slice's box can be no flatter than about half its width).
+inline constexpr double kMinHiddenAspect = 4.0;
+bool hidden_below(const AlfredBbox& recorded);
+// Bbox IoU of a box with a recorded bbox whose bottom is an edge that hides what lies below
+// it: the box's projection clipped at that row; -1 when a corner is behind the camera or the
+// projection does not reach down to that row (nothing would hide its bottom).
+double projected_bbox_iou_hidden_below(const OrientedBox& box, const AgentState& agent,
+                                       const AlfredBbox& recorded);
+
 }  // namespace hlsm

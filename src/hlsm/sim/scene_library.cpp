@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 78;
+constexpr int kBuilderVersion = 79;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);

@@ -220,20 +220,24 @@ std::vector<std::array<double, 2>> candidate_centres(const AlfredBbox& b) {
   return centres;
 }
 
-// Where, at the depths `depths` gives along a ray through each candidate centre, the box
-// moved there projects most like the bbox (clipped as the bbox is); nullopt where none
-// gives a bbox IoU of kMinLocatedIou.
-std::optional<Vec3> best_projected(
-    const OrientedBox& box, const AgentState& agent, const AlfredBbox& b,
-    const std::function<std::vector<double>(const CentreRay&)>& depths) {
+using Depths = std::function<std::vector<double>(const CentreRay&)>;
+using BboxIouOf = double (*)(const OrientedBox&, const AgentState&, const AlfredBbox&);
+
+// Where, at the depths `depths` gives along a ray through each of `centres`, the box moved
+// there projects most like the bbox by `iou_of`; nullopt where none gives a bbox IoU of
+// kMinLocatedIou.
+std::optional<Vec3> best_projected(const OrientedBox& box, const AgentState& agent,
+                                   const AlfredBbox& b,
+                                   const std::vector<std::array<double, 2>>& centres,
+                                   const Depths& depths, BboxIouOf iou_of) {
   double best = kMinLocatedIou;
   std::optional<Vec3> at;
-  for (const auto& [cu, cv] : candidate_centres(b)) {
+  for (const auto& [cu, cv] : centres) {
     const CentreRay r = ray_through(agent, cu, cv);
     for (double depth : depths(r)) {
       OrientedBox moved = box;
       moved.center = r.eye + depth * r.ray;
-      const double iou = projected_bbox_iou(moved, agent, b);
+      const double iou = iou_of(moved, agent, b);
       if (iou > best) {
         best = iou;
         at = moved.center;
@@ -246,28 +250,52 @@ std::optional<Vec3> best_projected(
 // The depth along the ray is free: the box's extents decide it.
 std::optional<Vec3> located_by_projection(const OrientedBox& box, const AgentState& agent,
                                           const AlfredBbox& b) {
-  return best_projected(box, agent, b, [](const CentreRay& /*ray*/) {
+  const Depths any = [](const CentreRay& /*ray*/) {
     std::vector<double> depths;
     for (double depth = 0.3; depth <= 2.5; depth += 0.01) {
       depths.push_back(depth);
     }
     return depths;
-  });
+  };
+  return best_projected(box, agent, b, candidate_centres(b), any, projected_bbox_iou);
 }
 
-// The box's centre is held at height `y`: where the ray meets that plane.
-std::optional<Vec3> located_on_plane(const OrientedBox& box, double y, const AgentState& agent,
-                                     const AlfredBbox& b) {
-  return best_projected(box, agent, b, [y](const CentreRay& r) {
+// The box's centre held at height `y`: where the ray meets that plane.
+Depths on_plane(double y) {
+  return [y](const CentreRay& r) {
     const double depth = std::abs(r.ray.y()) < 1e-6 ? -1.0 : (y - r.eye.y()) / r.ray.y();
     return depth > 0.0 ? std::vector<double>{depth} : std::vector<double>{};
-  });
+  };
+}
+
+std::optional<Vec3> located_on_plane(const OrientedBox& box, double y, const AgentState& agent,
+                                     const AlfredBbox& b) {
+  return best_projected(box, agent, b, candidate_centres(b), on_plane(y), projected_bbox_iou);
+}
+
+// A bbox that is a thin line (hidden_below) shows the object's top and sides, and an edge
+// in front of it hides the rest: its centre projects somewhere on the bbox's middle column
+// from its top row down to kMaxCutOff pixels below its bottom, in kHiddenRowStep steps.
+constexpr double kHiddenRowStep = 1.0;
+
+std::optional<Vec3> located_on_plane_hidden_below(const OrientedBox& box, double y,
+                                                  const AgentState& agent, const AlfredBbox& b) {
+  if (!hidden_below(b)) {
+    return std::nullopt;
+  }
+  const double u = bbox_centre(b)[0];
+  std::vector<std::array<double, 2>> centres;
+  for (double v = b[1]; v <= b[3] + kMaxCutOff; v += kHiddenRowStep) {
+    centres.push_back({u, v});
+  }
+  return best_projected(box, agent, b, centres, on_plane(y), projected_bbox_iou_hidden_below);
 }
 
 // Where an object the expert put in `receptacle` lies (its box's centre), from its bbox
 // at the next interaction with it: in a basin on the plane of its floor, and for a slice
 // in a fridge where its box on the plane it was put at projects like the bbox (the shelf the
-// placement chose tells its depth, its box alone does not); else, for round objects, at the depth
+// placement chose tells its depth, its box alone does not), or, where the bbox is a line
+// over a shelf's edge, like its top and sides; else, for round objects, at the depth
 // their apparent size gives, and for other objects but slices at the depth their
 // projection gives; nullopt where none tells.
 std::optional<Vec3> locate_put_object(const SimObject& object, const SimObject& receptacle,
@@ -284,8 +312,11 @@ std::optional<Vec3> locate_put_object(const SimObject& object, const SimObject& 
     return located_from_bbox(object.box, agent, bbox);
   }
   if (is_slice(object.id)) {
-    return receptacle.type == "Fridge" ? located_on_plane(object.box, y, agent, bbox)
-                                       : std::nullopt;
+    if (receptacle.type != "Fridge") {
+      return std::nullopt;
+    }
+    const std::optional<Vec3> at = located_on_plane(object.box, y, agent, bbox);
+    return at ? at : located_on_plane_hidden_below(object.box, y, agent, bbox);
   }
   return located_by_projection(object.box, agent, bbox);
 }
