@@ -48,5 +48,22 @@ TEST(ProjectedPointsIou, JudgesACylinderByItsOutlineNotItsBox) {
   EXPECT_LT(projected_bbox_iou(a.box, a.agent, cylinder), 0.95);
 }
 
+TEST(HiddenBelow, TakesThinLinesAwayFromTheBorder) {
+  EXPECT_TRUE(hidden_below(AlfredBbox{134, 60, 180, 63}));    // 47 by 4 pixels
+  EXPECT_FALSE(hidden_below(AlfredBbox{148, 95, 164, 107}));  // a slice seen whole
+  EXPECT_FALSE(hidden_below(AlfredBbox{0, 60, 80, 62}));      // cut by the image's border
+}
+
+// The cube's top four rows as the recorded bbox: only clipped at that bbox's bottom does
+// the projection match it.
+TEST(ProjectedBboxIouHiddenBelow, ClipsTheProjectionAtTheBboxBottom) {
+  const Ahead a;
+  const AlfredBbox top{124, 125, 175, 128};
+  EXPECT_GT(projected_bbox_iou_hidden_below(a.box, a.agent, top), 0.95);
+  EXPECT_LT(projected_bbox_iou(a.box, a.agent, top), 0.1);
+  // A line below the projection: nothing of the box reaches down to be hidden.
+  EXPECT_LT(projected_bbox_iou_hidden_below(a.box, a.agent, AlfredBbox{124, 190, 175, 193}), 0.0);
+}
+
 }  // namespace
 }  // namespace hlsm

@@ -4,6 +4,7 @@
 #include "hlsm/sim/shape_calibration.h"
 
 #include <filesystem>
+#include <set>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -139,6 +140,7 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   // type in many fridges.
   int fridge_slice_points = 0;
   int floor_plan_18_slice_points = 0;
+  std::set<std::string> floor_plan_27_slice_points;
   // Knives' 2.1 pivots stand above where their blades rest: they settle, apples do not.
   const auto& floating = calibration.at("floating_types");
   ASSERT_TRUE(floating.contains("Knife"));
@@ -165,6 +167,9 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
           fridge_slice_points += unsliced_type(type) != type ? 1 : 0;
           floor_plan_18_slice_points +=
               asset.floor_plan == "FloorPlan18" && unsliced_type(type) != type ? 1 : 0;
+          if (asset.floor_plan == "FloorPlan27" && unsliced_type(type) != type) {
+            floor_plan_27_slice_points.insert(type);
+          }
         }
       }
       for (const Vec3& p : points) {
@@ -177,6 +182,11 @@ TEST(ShapeCalibrationIntegration, TurnsButterKnivesToMatchTheRecordedBboxes) {
   // are seen at the horizon on its top shelf, which only the second pass places them on.
   EXPECT_GE(fridge_slice_points, 30);
   EXPECT_GE(floor_plan_18_slice_points, 2);
+  // FloorPlan27's fridge shows its lettuce, potato and tomato slices as lines over a shelf's
+  // edge: located by their tops and sides, they get points of their own.
+  for (const char* type : {"LettuceSliced", "PotatoSliced", "TomatoSliced"}) {
+    EXPECT_EQ(floor_plan_27_slice_points.count(type), 1U) << type;
+  }
   // Slices lie in rows fitted to where the recorded bboxes show them.
   for (const char* type : {"Bread", "Potato", "Tomato"}) {
     const auto& fit = calibration.at("slice_rows").at(type);
