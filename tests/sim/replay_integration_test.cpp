@@ -1,14 +1,18 @@
 // Expert replay on the real data: the simulator's fidelity target (goal success >= 0.98 by
-// objectId on train, valid_seen and valid_unseen), per task type as well. Builds the 120
-// scenes into a temporary cache first; skips, saying so, without the shared data.
+// objectId on train, valid_seen and valid_unseen), per task type as well, and the
+// renderer's by ALFRED's recorded masks on valid_seen. Builds the 120 scenes into a
+// temporary cache first; skips, saying so, without the shared data.
 
 #include <map>
+#include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/core/error.h"
 #include "hlsm/sim/expert_replay.h"
+#include "hlsm/sim/renderer.h"
 #include "hlsm/sim/scene_library.h"
 
 #include "test_support.h"
@@ -87,6 +91,26 @@ TEST_F(ReplayIntegration, TrainReplaysToSuccess) {
   const auto episodes = replay("train");
   ASSERT_EQ(episodes.size(), 6574u);
   expect_fidelity("train", episodes);
+}
+
+// Targets selected from valid_seen's recorded masks on the rendered instance buffer, by
+// ALFRED's IoU rule: the renderer's fidelity targets.
+TEST_F(ReplayIntegration, ValidSeenByMaskMeetsTheRenderersTargets) {
+  const std::unique_ptr<Renderer> renderer = Renderer::create();
+  ReplaySummary all;
+  std::string scene;
+  for (const Trajectory& t : data_->load_split("valid_seen")) {
+    const SceneAsset& asset = library_->scene(t.scene.floor_plan);
+    if (scene != asset.floor_plan) {
+      renderer->set_scene(asset);
+      scene = asset.floor_plan;
+    }
+    all.add(replay_trajectory(asset, t, renderer.get()));
+  }
+  EXPECT_EQ(all.episodes, 251);
+  EXPECT_GE(all.mask_agreement(), 0.90);
+  EXPECT_GE(all.mask_iou(), 0.60);
+  EXPECT_GE(all.goal_success_rate(), 0.95);
 }
 
 TEST_F(ReplayIntegration, EveryFloorPlanIsBuilt) {
