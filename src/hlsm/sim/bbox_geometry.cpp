@@ -27,8 +27,17 @@ CentreRay ray_through(const AgentState& agent, double u, double v) {
                                                 axes.col(1) * (v - 150.0) / focal() + axes.col(2)};
 }
 
+namespace {
+
+// Whether the image's border may cut the bbox (ALFRED's rows are one-based).
+bool at_border(const AlfredBbox& b) {
+  return b[0] <= 0 || b[1] <= 1 || b[2] >= kFrameWidth - 1 || b[3] >= kFrameHeight;
+}
+
+}  // namespace
+
 std::optional<CentreRay> centre_ray(const AgentState& agent, const AlfredBbox& b) {
-  if (b[0] <= 0 || b[1] <= 1 || b[2] >= kFrameWidth - 1 || b[3] >= kFrameHeight) {
+  if (at_border(b)) {
     return std::nullopt;
   }
   const auto [u, v] = bbox_centre(b);
@@ -102,8 +111,7 @@ double projected_points_iou(const std::vector<Vec3>& points, const AgentState& a
 }
 
 bool hidden_below(const AlfredBbox& b) {
-  const bool at_border = b[0] <= 0 || b[1] <= 1 || b[2] >= kFrameWidth - 1 || b[3] >= kFrameHeight;
-  return !at_border && (b[2] - b[0] + 1) >= kMinHiddenAspect * (b[3] - b[1] + 1);
+  return !at_border(b) && (b[2] - b[0] + 1) >= kMinHiddenAspect * (b[3] - b[1] + 1);
 }
 
 double projected_bbox_iou_hidden_below(const OrientedBox& box, const AgentState& agent,
