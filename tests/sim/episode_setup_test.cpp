@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "hlsm/core/object_id.h"
+
 #include "scene_fixture.h"
 
 namespace hlsm {
 namespace {
 
-using testing::kApple;
-using testing::kFridge;
 using testing::kSinkBasin;
 
 // A PickupObject of the expert plan, its receptacle given at `at` (metres).
@@ -28,34 +28,54 @@ HighPddl pickup_from(const std::string& object, const std::string& type, const V
   return h;
 }
 
-// An apple that starts in the sink; the plan takes it from the sink, puts it in the fridge
-// and takes it from the fridge again.
+// An apple posed in the sink's basin; the plan claims it is taken from the fridge.
+const std::string kAppleInTheSink = format_object_id("Apple", 0.0, 0.72, -1.0);
+
 Trajectory apple_in_the_sink() {
   Trajectory t;
   t.scene.floor_plan = "FloorPlan7";
   t.scene.scene_num = 7;
   ObjectPose apple;
   apple.object_name = "Apple_0a1b2c3d";
-  apple.position = {0.15, 0.95, 0.9};
+  apple.position = {0.0, 0.72, -1.0};
   t.scene.object_poses.push_back(apple);
-  t.high_pddl.push_back(pickup_from(kApple, "SinkBasin", Vec3(0.0, 0.9, -1.0)));
-  t.high_pddl.push_back(pickup_from(kApple, "Fridge", Vec3(1.1, 0.0, 0.0)));
+  t.high_pddl.push_back(pickup_from(kAppleInTheSink, "Fridge", Vec3(1.1, 0.0, 0.0)));
+  LowAction pickup;
+  pickup.api_action.action = "PickupObject";
+  pickup.api_action.object_id = kAppleInTheSink;
+  t.low_actions.push_back(pickup);
   return t;
 }
 
-// The plan's first pickup of an object says where it starts; a later one where the expert
-// had put it, which must not move it there at the start.
-TEST(EpisodeSetup, OnlyTheFirstPickupOfAnObjectSetsWhereItStarts) {
+// What an object starts in comes from its pose and the receptacles' geometry, whatever the
+// plan records: the initial world is the same with the plan removed.
+TEST(EpisodeSetup, TheInitialWorldComesFromTheSceneRecordAlone) {
   const SceneAsset asset = testing::kitchen_asset();
-  const World world = make_episode_world(asset, apple_in_the_sink());
-  const int apple = world.find(kApple);
+  const Trajectory with_plan = apple_in_the_sink();
+  const World world = make_episode_world(asset, with_plan);
+  const int apple = world.find(kAppleInTheSink);
   ASSERT_GE(apple, 0);
   EXPECT_EQ(world.objects()[apple].parent, world.find(kSinkBasin));
 
-  Trajectory from_the_fridge = apple_in_the_sink();
-  std::swap(from_the_fridge.high_pddl[0], from_the_fridge.high_pddl[1]);
-  const World other = make_episode_world(asset, from_the_fridge);
-  EXPECT_EQ(other.objects()[other.find(kApple)].parent, other.find(kFridge));
+  Trajectory without_plan = with_plan;
+  without_plan.high_pddl.clear();
+  without_plan.low_actions.clear();
+  EXPECT_EQ(make_episode_world(asset, without_plan).to_json(), world.to_json());
+  EXPECT_EQ(make_episode_world(asset, with_plan.scene).to_json(), world.to_json());
+}
+
+// The plan's ids resolve to the world's objects when the actions are taken: an id a few
+// millimetres from the one formatted from the pose names the same apple.
+TEST(EpisodeSetup, APlansIdResolvesToTheObjectOfItsTypeNearestIt) {
+  const SceneAsset asset = testing::kitchen_asset();
+  const World world = make_episode_world(asset, apple_in_the_sink());
+  const int apple = world.find(kAppleInTheSink);
+  ASSERT_GE(apple, 0);
+  const std::string near = format_object_id("Apple", 0.012, 0.72, -1.0);
+  EXPECT_EQ(world.find(near), -1);
+  EXPECT_EQ(world.resolve(near), apple);
+  EXPECT_EQ(world.resolve(format_object_id("Apple", 5.0, 0.72, -1.0)), -1);   // beyond reach
+  EXPECT_EQ(world.resolve(format_object_id("Tomato", 0.0, 0.72, -1.0)), -1);  // no tomato
 }
 
 // Knives posed a few centimetres over the counter (top at 0.9 m): a type whose reference

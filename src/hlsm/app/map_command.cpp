@@ -99,7 +99,7 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
     const Action& action = actions[k];
     const int step = static_cast<int>(k) - 4;  // index into low_actions (after the 4 turns)
     if (is_interaction(action.type)) {
-      const int target = world.find(action.object_id);
+      const int target = world.resolve(action.object_id);
       ++stats->interactions;
       const std::string type = target >= 0 ? world.objects()[target].type : "";
       auto& by_type = stats->by_target[std::string(action_name(action.type)) + " " + type];

@@ -1,12 +1,14 @@
-// `hlsm sim build`, `hlsm sim replay` and `hlsm sim state`.
+// `hlsm sim build`, `check`, `replay`, `state`, `render` and `bench`.
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/alfred/trajectory_reader.h"
@@ -15,6 +17,7 @@
 #include "hlsm/core/paths.h"
 #include "hlsm/core/png_image.h"
 #include "hlsm/core/progress.h"
+#include "hlsm/sim/episode_check.h"
 #include "hlsm/sim/episode_setup.h"
 #include "hlsm/sim/expert_replay.h"
 #include "hlsm/sim/frame_images.h"
@@ -121,6 +124,92 @@ void run_replay(const SimOptions& o) {
   if (!o.json_path.empty()) {
     write_file_atomically(o.json_path, replay_report_json(o.split, mode, episodes, seconds) + "\n");
     std::printf("report written to %s\n", o.json_path.c_str());
+  }
+}
+
+// The kind of a set-up problem: its text without the object's id.
+std::string problem_kind(const std::string& problem) {
+  const auto space = problem.find(' ');
+  return problem.find('|') < space ? "<object>" + problem.substr(space) : problem;
+}
+
+// Sets up every episode of the split from its `scene` record, as an agent would start it.
+void run_check(const SimOptions& o) {
+  const SceneLibrary library = open_library(o);
+  const AlfredData data = AlfredData::open(alfred_directory(o.data));
+  std::vector<std::string> splits = {o.split};
+  if (o.split == "all") {
+    splits = data.split_file().names();
+  }
+  nlohmann::json report = nlohmann::json::object();
+  int failed = 0;
+  for (const std::string& split : splits) {
+    const std::vector<Trajectory> trajectories = data.load_split(split);
+    ProgressBar bar("setting up " + split, trajectories.size());
+    int set_up = 0;
+    int with_problems = 0;
+    ContainmentCheck containment;
+    std::map<std::string, int> kinds;
+    std::vector<std::string> examples;
+    for (const Trajectory& t : trajectories) {
+      try {
+        const SceneAsset& asset = library.scene(t.scene.floor_plan);
+        const World world = make_episode_world(asset, t.scene);
+        ++set_up;
+        const auto problems = episode_setup_problems(asset, t.scene, world);
+        with_problems += problems.empty() ? 0 : 1;
+        for (const std::string& p : problems) {
+          ++kinds[problem_kind(p)];
+          if (examples.size() < 10) {
+            examples.push_back(t.split_key + ": " + p);
+          }
+        }
+        if (t.has_plan()) {
+          const ContainmentCheck c = check_containment(world, t);
+          containment.checked += c.checked;
+          containment.agreed += c.agreed;
+          for (const std::string& d : c.disagreements) {
+            if (containment.disagreements.size() < 10) {
+              containment.disagreements.push_back(t.split_key + ": " + d);
+            }
+          }
+        }
+      } catch (const Error& e) {
+        ++failed;
+        examples.push_back(t.split_key + ": cannot be set up: " + e.what());
+      }
+      bar.update(static_cast<std::size_t>(set_up + failed));
+    }
+    bar.finish();
+    std::printf("%s: %d of %zu trajectories set up, %d with problems\n", split.c_str(), set_up,
+                trajectories.size(), with_problems);
+    for (const auto& [kind, n] : kinds) {
+      std::printf("  %5d  %s\n", n, kind.c_str());
+    }
+    for (const std::string& e : examples) {
+      std::printf("  e.g. %s\n", e.c_str());
+    }
+    report[split] = {{"trajectories", trajectories.size()},
+                     {"set_up", set_up},
+                     {"with_problems", with_problems},
+                     {"problems", kinds}};
+    if (containment.checked > 0) {
+      const double agreement = static_cast<double>(containment.agreed) / containment.checked;
+      std::printf(
+          "  initial containment agrees with the plan's recorded receptacle: %d of %d (%.4f)\n",
+          containment.agreed, containment.checked, agreement);
+      for (const std::string& d : containment.disagreements) {
+        std::printf("  e.g. %s\n", d.c_str());
+      }
+      report[split]["containment_checked"] = containment.checked;
+      report[split]["containment_agreement"] = agreement;
+    }
+  }
+  if (!o.json_path.empty()) {
+    write_file_atomically(o.json_path, report.dump(1) + "\n");
+  }
+  if (failed > 0) {
+    throw Error(std::to_string(failed) + " trajectories could not be set up");
   }
 }
 
@@ -261,6 +350,13 @@ void add_sim_commands(CLI::App& app) {
   replay->add_option("--limit", options->limit, "Replay only the first N trajectories");
   replay->add_option("--json", options->json_path, "Write the full report to this JSON file");
   replay->callback([options] { run_replay(*options); });
+
+  CLI::App* check = sim->add_subcommand(
+      "check", "Set up every episode of a split from its scene record alone; report problems");
+  add_data_options(check, options.get());
+  check->add_option("--split", options->split, "Split to set up, or all")->capture_default_str();
+  check->add_option("--json", options->json_path, "Write the counts to this JSON file");
+  check->callback([options] { run_check(*options); });
 
   CLI::App* state = sim->add_subcommand("state", "Dump the world state of a trajectory as JSON");
   add_data_options(state, options.get());

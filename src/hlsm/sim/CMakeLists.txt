@@ -1,11 +1,13 @@
 add_library(hlsm_sim
   bbox_geometry.cpp
   calibration_support.cpp
+  episode_check.cpp
   episode_setup.cpp
   expert_plan.cpp
   expert_replay.cpp
   frame_images.cpp
   mesh.cpp
+  navigability.cpp
   receptacle_rules.cpp
   renderer.cpp
   replay_text.cpp

@@ -29,33 +29,6 @@ ObjectFlags default_flags(const std::string& type) {
   return f;
 }
 
-// The ids ALFRED's actions use for movable objects of the trajectory, by type.
-std::map<std::string, std::vector<ObjectId>> referenced_movable_ids(const Trajectory& t) {
-  std::map<std::string, std::vector<ObjectId>> ids;
-  auto add = [&](const std::string& text) {
-    if (text.empty()) {
-      return;
-    }
-    const ObjectId id = parse_object_id(text);
-    if (!id.part.empty()) {
-      return;
-    }
-    auto& list = ids[id.type];
-    if (std::none_of(list.begin(), list.end(), [&](const ObjectId& o) { return o == id; })) {
-      list.push_back(id);
-    }
-  };
-  for (const HighPddl& h : t.high_pddl) {
-    add(h.planner_action.object_id);
-    add(h.planner_action.receptacle_object_id);
-  }
-  for (const LowAction& a : t.low_actions) {
-    add(a.api_action.object_id);
-    add(a.api_action.receptacle_object_id);
-  }
-  return ids;
-}
-
 // The receptacle an object starts in or on: the smallest receptacle box that holds the
 // bottom of the object, its centre or its lowest corner (a fork leans in a cup), with a
 // little slack above for things resting on a surface.
@@ -215,14 +188,21 @@ World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
     throw Error("trajectory " + t.path.string() + " is in " + t.scene.floor_plan +
                 ", not in the scene " + asset.floor_plan);
   }
+  return make_episode_world(asset, t.scene);
+}
+
+World make_episode_world(const SceneAsset& asset, const Scene& scene) {
+  if (scene.floor_plan != asset.floor_plan) {
+    throw Error("an episode of " + scene.floor_plan + " cannot start in the scene " +
+                asset.floor_plan);
+  }
   World world(asset);
 
   // Movable objects at their recorded poses, with the size and flags of the nearest
-  // metadata object of their type.
-  const auto referenced = referenced_movable_ids(t);
+  // metadata object of their type, and the id ALFRED formats from the pose.
   std::vector<int> movables;
   std::vector<bool> settles;
-  for (const ObjectPose& pose : t.scene.object_poses) {
+  for (const ObjectPose& pose : scene.object_poses) {
     const std::string type = pose.object_type();
     const Vec3 position(pose.position.x, pose.position.y, pose.position.z);
     const MovableReference* ref = nearest_movable(asset, type, position);
@@ -240,78 +220,31 @@ World make_episode_world(const SceneAsset& asset, const Trajectory& t) {
       o.box = OrientedBox::axis_aligned(position + Vec3(0, 0.05, 0), Vec3(0.05, 0.05, 0.05));
       o.box.axes = rotation;
     }
-    // ALFRED's id of this object where an action names it (matched by position, since a
-    // pose may sit a hair from the value its id was formatted from), else formatted.
     o.id = format_object_id(type, position.x(), position.y(), position.z());
-    if (const auto it = referenced.find(type); it != referenced.end()) {
-      for (const ObjectId& id : it->second) {
-        if ((Vec3(id.x, id.y, id.z) - position).cwiseAbs().maxCoeff() <= 0.0051) {
-          o.id = format_object_id(id);
-        }
-      }
-    }
     movables.push_back(world.add_object(std::move(o)));
     settles.push_back(ref != nullptr && ref->settles);
   }
-  for (const ObjectToggle& toggle : t.scene.object_toggles) {
+  for (const ObjectToggle& toggle : scene.object_toggles) {
     for (int i = 0; i < static_cast<int>(world.objects().size()); ++i) {
       if (world.objects()[i].type == toggle.object_type) {
         world.mutable_object(i).is_toggled = toggle.is_on;
       }
     }
   }
-  // What each movable starts in or on: geometry, corrected by the containers the expert
-  // plan says objects were taken from.
+  // What each movable starts in or on, from the poses and the receptacles' geometry.
   for (int m : movables) {
     world.set_parent(m, initial_parent(world, m));
   }
   calibrate_surfaces(&world, movables);
   calibrate_seats(&world, movables);
   settle_on_supports(&world, movables, settles);
-  // Only an object's first pickup tells where it starts: a later one names where the
-  // expert had put it (FloorPlan1's butter knife, taken from the sink, put in the fridge,
-  // taken again).
-  std::set<std::string> picked;
-  for (const HighPddl& h : t.high_pddl) {
-    const PlannerAction& p = h.planner_action;
-    if (p.action != "PickupObject" || !p.coordinate_receptacle_object || p.object_id.empty() ||
-        !picked.insert(p.object_id).second) {
-      continue;
-    }
-    const int object = world.find(p.object_id);
-    if (object < 0 || world.objects()[object].is_static) {
-      continue;
-    }
-    // The receptacle of the named type nearest the recorded coordinates (grid units).
-    const auto& c = *p.coordinate_receptacle_object;
-    const Vec3 at(c.box[0] * 0.25, c.box[4] * 0.25, c.box[2] * 0.25);
-    int best = -1;
-    double best_distance = 1e30;
-    for (int r = 0; r < static_cast<int>(world.objects().size()); ++r) {
-      const SimObject& o = world.objects()[r];
-      if (r == object || o.type != c.type || !o.flags.receptacle) {
-        continue;
-      }
-      // Static ids carry the receptacle's position; movables are near their box.
-      const auto id = try_parse_object_id(o.id);
-      const double d =
-          o.is_static && id ? (Vec3(id->x, id->y, id->z) - at).norm() : o.box.distance(at);
-      if (d < best_distance) {
-        best_distance = d;
-        best = r;
-      }
-    }
-    if (best >= 0 && best_distance < 0.5) {
-      world.set_parent(object, best);
-    }
-  }
 
   AgentState agent;
-  agent.x = t.scene.init_action.x;
-  agent.y = t.scene.init_action.y;
-  agent.z = t.scene.init_action.z;
-  agent.rotation = ((t.scene.init_action.rotation % 360) + 360) % 360;
-  agent.horizon = t.scene.init_action.horizon;
+  agent.x = scene.init_action.x;
+  agent.y = scene.init_action.y;
+  agent.z = scene.init_action.z;
+  agent.rotation = ((scene.init_action.rotation % 360) + 360) % 360;
+  agent.horizon = scene.init_action.horizon;
   world.set_agent(agent);
   return world;
 }

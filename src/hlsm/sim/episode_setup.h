@@ -1,7 +1,7 @@
 #pragma once
-// ALFRED's reset of one trajectory on a compiled scene: object toggles, the movable
-// objects at their recorded poses (with ALFRED's ids), what they start in or on, and the
-// agent at init_action.
+// ALFRED's reset of one episode on a compiled scene: object toggles, the movable objects
+// at their recorded poses (with the ids ALFRED formats from them), what they start in or
+// on, and the agent at init_action.
 
 #include "hlsm/alfred/trajectory.h"
 #include "hlsm/sim/scene_asset.h"
@@ -17,7 +17,11 @@ const MovableReference* nearest_movable(const SceneAsset& asset, const std::stri
 // The box of `ref`'s shape posed at `position` with `rotation` (the pose's frame).
 OrientedBox posed_box(const MovableReference& ref, const Vec3& position, const Mat3& rotation);
 
-// Throws hlsm::Error if the trajectory is not of the asset's floor plan.
+// The episode's initial world from its `scene` record alone (what a test episode carries):
+// no plan, path, bbox or mask of the episode is read. Throws hlsm::Error if the record is
+// not of the asset's floor plan.
+World make_episode_world(const SceneAsset& asset, const Scene& scene);
+// The same for a trajectory: its `scene` record only.
 World make_episode_world(const SceneAsset& asset, const Trajectory& trajectory);
 
 }  // namespace hlsm

@@ -21,7 +21,7 @@ std::vector<ExpertInteraction> expert_interactions(const SceneAsset& asset,
       step.low_action = static_cast<int>(i);
       step.action = action.type;
       step.object_id = action.object_id;
-      const int target = world.find(action.object_id);
+      const int target = world.resolve(action.object_id);
       if (target < 0) {
         throw Error(trajectory.path.string() + ": low action " + std::to_string(i) + " targets '" +
                     action.object_id + "', which the scene does not hold");

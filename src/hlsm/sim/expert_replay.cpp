@@ -83,7 +83,7 @@ ReplayEpisode replay_trajectory(const SceneAsset& asset, const Trajectory& t, Re
       const BinaryMask recorded = decode_rle(interaction->mask);
       const RenderedFrame frame = renderer->render(world);
       const int chosen = select_object_by_mask(world, frame, recorded);
-      const int expected = world.find(action.object_id);
+      const int expected = world.resolve(action.object_id);
       ++e.mask_interactions;
       if (chosen >= 0 && chosen == expected) {
         ++e.mask_agreements;

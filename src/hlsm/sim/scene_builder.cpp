@@ -16,6 +16,7 @@
 #include "hlsm/core/object_id.h"
 #include "hlsm/core/paths.h"
 #include "hlsm/sim/episode_setup.h"
+#include "hlsm/sim/navigability.h"
 #include "hlsm/sim/receptacle_rules.h"
 
 namespace hlsm {
@@ -629,12 +630,8 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   asset.scene_num = s.scene_num;
   asset.room_type = room_type_of(s.scene_num);
 
-  std::set<std::string> movable_types;
-  for (const Trajectory* t : s.trajectories) {
-    for (const ObjectPose& p : t->scene.object_poses) {
-      movable_types.insert(p.object_type());
-    }
-  }
+  const std::set<std::string> none;
+  const std::set<std::string>& movable_types = s.movable_types != nullptr ? *s.movable_types : none;
   std::vector<const MetadataObject*> statics;
   for (const MetadataObject& m : s.metadata) {
     if (m.flags.pickupable || movable_types.count(m.object_type) > 0) {
@@ -842,11 +839,14 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   asset.floor_y = floor_y;
   asset.ceiling_y = floor_y + 2.6;
 
-  // Navigable: layout cells, the cells experts visit, and every start cell.
-  std::set<std::array<int, 2>> cells;
+  // Navigable: layout cells, the cells beside them the agent's footprint fits on, and the
+  // cells train's experts stand on.
+  std::set<std::array<int, 2>> layout;
   for (const auto& p : s.layout.reachable) {
-    cells.insert({to_cell(p[0]), to_cell(p[1])});
+    layout.insert({to_cell(p[0]), to_cell(p[1])});
   }
+  std::set<std::array<int, 2>> cells = geometric_cells(s.metadata, layout);
+  cells.insert(layout.begin(), layout.end());
   for (const Trajectory* t : s.trajectories) {
     for (const auto& c : expert_cells(*t)) {
       cells.insert(c);

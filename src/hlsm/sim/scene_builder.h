@@ -1,11 +1,12 @@
 #pragma once
 // Compiles a floor plan into a SceneAsset from the data: AI2-THOR's object metadata
-// (boxes, flags, states), ALFRED's layout (reachable cells, openable poses) and every
-// ALFRED trajectory of the floor plan (the static objectIds they name, the cells the
-// experts visit, the start cells).
+// (boxes, flags, states), ALFRED's layout (reachable cells, openable poses) and the train
+// split's trajectories of the floor plan (the static objectIds they name, the cells the
+// experts visit, where their objects start). No other split's annotations reach it.
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,9 @@ struct SceneSources {
   int scene_num = 0;
   std::vector<MetadataObject> metadata;
   Layout layout;
-  std::vector<const Trajectory*> trajectories;  // every trajectory of this floor plan
+  std::vector<const Trajectory*> trajectories;  // train's trajectories of this floor plan
+  // The types train's episodes pose as movable objects (in any floor plan).
+  const std::set<std::string>* movable_types = nullptr;
   const std::map<std::string, Vec3>* type_sizes = nullptr;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the builder's output changes for the same inputs.
-constexpr int kBuilderVersion = 79;
+constexpr int kBuilderVersion = 80;
 
 void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -30,6 +31,11 @@ void fnv(std::uint64_t* h, const void* data, std::size_t n) {
     *h ^= p[i];
     *h *= 1099511628211ULL;
   }
+}
+
+// The train split's trajectory keys, in the split file's order.
+std::vector<std::string> train_split_keys(const fs::path& shared_dir) {
+  return AlfredData::open(shared_dir / "alfred").split_file().split("train").trajectories();
 }
 
 int scene_number(const std::string& floor_plan) {
@@ -74,9 +80,10 @@ fs::path cache_directory(const std::string& flag) {
 }
 
 std::string scene_input_stamp(const fs::path& shared_dir) {
+  // The data rule: only the floor plans' own data and the train split's annotations.
   std::vector<std::pair<std::string, fs::path>> files;
-  const fs::path roots[] = {shared_dir / "alfred" / "json_2.1.0", shared_dir / "alfred" / "layouts",
-                            shared_dir / "ai2thor"};
+  const fs::path roots[] = {shared_dir / "alfred" / "json_2.1.0" / "train",
+                            shared_dir / "alfred" / "layouts", shared_dir / "ai2thor"};
   for (const fs::path& root : roots) {
     require_directory(root, "building scenes");
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -96,6 +103,10 @@ std::string scene_input_stamp(const fs::path& shared_dir) {
     fnv(&h, &size, sizeof(size));
     fnv(&h, &mtime, sizeof(mtime));
   }
+  // Which of train's trajectories the split file lists.
+  for (const std::string& key : train_split_keys(shared_dir)) {
+    fnv(&h, key.data(), key.size() + 1);
+  }
   char text[17];
   std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
   return text;
@@ -106,22 +117,15 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
                                             const std::vector<std::string>& only,
                                             const BuildProgress& progress) {
   const AlfredData data = AlfredData::open(shared_dir / "alfred");
-  // Every trajectory of every split, grouped by floor plan.
-  std::vector<Trajectory> all;
-  for (const char* name : {"train", "valid_seen"}) {
-    auto trajectories = data.load_split(name);
-    std::move(trajectories.begin(), trajectories.end(), std::back_inserter(all));
-  }
-  const std::size_t calibration_end = all.size();  // train and valid_seen come first
-  for (const Split& split : data.split_file().splits) {
-    if (split.name != "train" && split.name != "valid_seen") {
-      auto trajectories = data.load_split(split.name);
-      std::move(trajectories.begin(), trajectories.end(), std::back_inserter(all));
-    }
-  }
+  // The data rule: train's annotations alone shape the scenes; no other split is read.
+  const std::vector<Trajectory> train = data.load_split("train");
   std::unordered_map<std::string, std::vector<const Trajectory*>> by_plan;
-  for (const Trajectory& t : all) {
+  std::set<std::string> movable_types;
+  for (const Trajectory& t : train) {
     by_plan[t.scene.floor_plan].push_back(&t);
+    for (const ObjectPose& p : t.scene.object_poses) {
+      movable_types.insert(p.object_type());
+    }
   }
   const auto type_sizes =
       load_type_sizes(shared_dir / "ai2thor" / "procthor" / "asset-database.json");
@@ -137,6 +141,7 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
         load_object_metadata(shared_dir / "ai2thor" / "object_metadata" / (plan + "_physics.json"));
     sources.layout = load_layout(data.layouts_directory(), plan);
     sources.trajectories = by_plan[plan];
+    sources.movable_types = &movable_types;
     sources.type_sizes = &type_sizes;
     assets.push_back(build_scene_asset(sources));
     assets.back().input_stamp = stamp;
@@ -144,26 +149,16 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
       progress(++done, plans.size() + 1);
     }
   }
-  // Movable shapes turned to match the recorded bboxes of train and valid_seen (valid_unseen
-  // stays held out to check the calibration).
+  // Movable shapes turned to match train's recorded bboxes.
   std::map<std::string, const SceneAsset*> by_name;
   for (const SceneAsset& a : assets) {
     by_name[a.floor_plan] = &a;
   }
   std::vector<const Trajectory*> calibration_set;
-  for (std::size_t i = 0; i < calibration_end; ++i) {
-    calibration_set.push_back(&all[i]);
+  for (const Trajectory& t : train) {
+    calibration_set.push_back(&t);
   }
-  // valid_unseen (the only other split with plans) checks the calibration, held out.
-  std::vector<const Trajectory*> held_out;
-  for (std::size_t i = calibration_end; i < all.size(); ++i) {
-    held_out.push_back(&all[i]);
-  }
-  ShapeCalibration uncalibrated;
-  measure_bbox_fidelity(by_name, held_out, &uncalibrated);
   ShapeCalibration calibration = calibrate_movable_shapes(by_name, calibration_set);
-  calibration.held_out_untouched_before = uncalibrated.untouched;
-  calibration.held_out_placed_before = uncalibrated.placed;
   for (SceneAsset& asset : assets) {
     turn_movables(&asset, calibration.turns());
     move_movables(&asset, calibration.moves());
@@ -223,10 +218,6 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
     write_file_atomically(out_dir / (asset.floor_plan + ".json"), scene_asset_to_json(asset));
   }
   measure_bbox_fidelity(by_name, calibration_set, &calibration);
-  ShapeCalibration check;
-  measure_bbox_fidelity(by_name, held_out, &check);
-  calibration.held_out_untouched = check.untouched;
-  calibration.held_out_placed = check.placed;
   write_file_atomically(out_dir / "calibration.json", calibration.to_json());
   if (progress) {
     progress(++done, plans.size() + 1);

@@ -391,7 +391,7 @@ BboxSamples bbox_samples(const std::map<std::string, const SceneAsset*>& assets,
     std::map<int, AgentState> put_from;       // object -> the agent when it was put
     for (const LowAction& low : t->low_actions) {
       const Action action = expert_action(low);
-      const int index = world.find(action.object_id);
+      const int index = world.resolve(action.object_id);
       if (low.interaction && index >= 0) {
         const SimObject& o = world.objects()[index];
         const double iou = projected_bbox_iou(o.box, world.agent(), low.interaction->bbox);

@@ -36,7 +36,7 @@ void for_each_fresh_slice_pickup(
     std::map<std::string, Vec3> cut_at;  // slice id -> centre when cut
     for (const LowAction& low : t->low_actions) {
       const Action action = expert_action(low);
-      const int index = world.find(action.object_id);
+      const int index = world.resolve(action.object_id);
       const auto id = try_parse_object_id(action.object_id);
       if (low.interaction && action.type == ActionType::kPickupObject && index >= 0 && id &&
           id->is_slice() && touched.count(action.object_id) == 0 &&
@@ -99,7 +99,7 @@ std::map<std::string, std::map<int, std::vector<Vec3>>> slice_offset_samples(
       [&](const std::string& /*floor_plan*/, const World& world, const LowAction& low,
           const ObjectId& id, const std::set<std::string>& /*touched*/) {
         const std::string& picked = low.api_action.object_id;
-        const int whole_index = world.find(picked.substr(0, picked.rfind('|')));
+        const int whole_index = world.resolve(picked.substr(0, picked.rfind('|')));
         if (whole_index < 0) {
           return;
         }

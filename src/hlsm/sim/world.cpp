@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hlsm/core/frames.h"
+#include "hlsm/core/object_id.h"
 #include "hlsm/core/ontology.h"
 #include "hlsm/sim/receptacle_rules.h"
 
@@ -170,6 +171,36 @@ bool World::set_parent(int child, int parent) {
 int World::find(const std::string& id) const {
   const auto it = by_id_.find(id);
   return it == by_id_.end() ? -1 : it->second;
+}
+
+int World::resolve(const std::string& id) const {
+  if (const int exact = find(id); exact >= 0) {
+    return exact;
+  }
+  const auto wanted = try_parse_object_id(id);
+  if (!wanted) {
+    return -1;
+  }
+  if (wanted->is_slice()) {
+    const int whole = resolve(id.substr(0, id.rfind('|')));
+    return whole < 0 ? -1 : find(objects_[whole].id + "|" + wanted->part);
+  }
+  const std::string type = wanted->object_type();
+  const Vec3 at(wanted->x, wanted->y, wanted->z);
+  int best = -1;
+  double best_distance = kIdReach;
+  for (int i = 0; i < static_cast<int>(objects_.size()); ++i) {
+    if (objects_[i].type != type) {
+      continue;
+    }
+    const auto own = try_parse_object_id(objects_[i].id);
+    const double d = own ? (Vec3(own->x, own->y, own->z) - at).norm() : 1e30;
+    if (d <= best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  return best;
 }
 
 bool World::navigable(int cell_x, int cell_z) const {
@@ -369,7 +400,7 @@ StepResult World::apply(const Action& action) {
                             action.mask ? "Bad interact mask. Couldn't locate target object"
                                         : "interaction without a target object");
   }
-  const int target = find(action.object_id);
+  const int target = resolve(action.object_id);
   if (target < 0) {
     return StepResult::fail(FailureReason::kUnknownObject,
                             "object " + action.object_id + " not found in the scene");

@@ -151,7 +151,15 @@ class World {
   // Whether a point projects strictly inside the agent's camera image.
   bool in_camera_view(const Vec3& point) const;
   const std::vector<SimObject>& objects() const { return objects_; }
+  // The object with exactly this id; -1 where none.
   int find(const std::string& id) const;
+  // The object an objectId names: the one with that id, else (an id formatted by another
+  // build of the scene, as ALFRED's plans are) the object of the id's type whose own id
+  // lies nearest the id's position, within kIdReach; a slice's id resolves its whole
+  // first. Actions resolve their ids so, at the time they are taken: a plan never has to
+  // shape the scene to be replayed.
+  static constexpr double kIdReach = 1.0;
+  int resolve(const std::string& id) const;
   int held() const { return held_; }
   bool navigable(int cell_x, int cell_z) const;
   const std::set<std::string>& heated() const { return heated_; }
