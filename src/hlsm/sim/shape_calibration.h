@@ -61,11 +61,6 @@ struct ShapeCalibration {
   // objects the expert put somewhere, at its next interaction with them, by receptacle type.
   std::map<std::string, BboxFit> untouched;
   std::map<std::string, BboxFit> placed;
-  // The same on held-out trajectories (valid_unseen), before and after the calibration.
-  std::map<std::string, BboxFit> held_out_untouched_before;
-  std::map<std::string, BboxFit> held_out_placed_before;
-  std::map<std::string, BboxFit> held_out_untouched;
-  std::map<std::string, BboxFit> held_out_placed;
   int drop_points = 0;            // receptacles given a drop point
   int typed_drop_points = 0;      // drop points for an object type
   int surface_drops = 0;          // drop points on surfaces, for a pose and an object type
