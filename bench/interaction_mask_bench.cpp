@@ -1,4 +1,4 @@
-// The interaction mask (hlsm_reference.md §4) on a 300x300 frame from a camera pitched
+// The interaction mask (docs/agent.md) on a 300x300 frame from a camera pitched
 // 30 deg, with a soft two-class segmentation per pixel. Arguments: 0 = a small object
 // (2x2x2 voxels on a counter 1.25 m ahead, its class segmented over a patch), the usual
 // case; 1 = a dense mask (every voxel of z-levels 0..3 at 0.02, its class everywhere), the

@@ -1,4 +1,4 @@
-// HLSM's top-level loop (hlsm_reference.md §5) with a fake perception and a scripted high
+// HLSM's top-level loop (docs/agent.md) with a fake perception and a scripted high
 // level: Init, subgoals asked for when a skill finishes (within the same step), failures
 // reported and re-planned, giving up, reset and determinism.
 

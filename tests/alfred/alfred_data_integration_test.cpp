@@ -83,7 +83,7 @@ TEST_F(AlfredDataIntegration, SplitCountsAreExactlyAlfreds) {
 }
 
 TEST_F(AlfredDataIntegration, TrajectoryCountsPerTaskTypeMatchTheReference) {
-  // alfred_reference.md §7: trajectories per task type, train / valid_seen / valid_unseen.
+  // ALFRED 2.1.0's trajectories per task type, train / valid_seen / valid_unseen.
   const std::map<std::string, std::array<int, 3>> expected = {
       {"pick_two_obj_and_place", {1108, 33, 24}},
       {"pick_and_place_simple", {1034, 46, 30}},

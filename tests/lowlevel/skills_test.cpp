@@ -1,4 +1,4 @@
-// The low-level skills (hlsm_reference.md §4) driven step by step: the agent is simulated by
+// The low-level skills (docs/agent.md) driven step by step: the agent is simulated by
 // applying each returned action to a PoseTracker, on hand-made affordance grids.
 
 #include <algorithm>

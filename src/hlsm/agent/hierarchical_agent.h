@@ -1,5 +1,5 @@
 #pragma once
-// HLSM's top-level loop (paper §4, hlsm_reference.md §5): every step the map is updated
+// HLSM's top-level loop (paper §4; docs/agent.md): every step the map is updated
 // from the new observation (the current subgoal's argument gets the depth slack); Init
 // turns around once; then the high level gives subgoals, each run by an InteractSkill until
 // it passes or fails. A failed subgoal is dropped and the high level plans again; a Stop

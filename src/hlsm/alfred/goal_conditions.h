@@ -1,5 +1,5 @@
 #pragma once
-// ALFRED's goal conditions (env/tasks.py, alfred_reference.md §2) on a snapshot of world
+// ALFRED's goal conditions (env/tasks.py; docs/data.md) on a snapshot of world
 // state, with ALFRED's exact semantics: candidates are objects whose objectId *contains*
 // the target name and whose property (receptacle / pickupable / toggleable) is true, so
 // Pen matches Pencil, Pot matches Potato, Knife matches ButterKnife, Box matches TissueBox.

@@ -1,5 +1,5 @@
 #pragma once
-// ALFRED's metrics (models/eval/eval_task.py, alfred_reference.md §3): SR, GC, and their
+// ALFRED's metrics (models/eval/eval_task.py; docs/results_format.md): SR, GC, and their
 // path-length-weighted forms, overall and per task type, from per-episode records.
 
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-// ALFRED's traj_data.json, typed (alfred_reference.md §1). Test splits carry a reduced
+// ALFRED's traj_data.json, typed (docs/data.md). Test splits carry a reduced
 // schema (scene, task_id, turk_annotations only): `has_plan()` tells which.
 
 #include <array>

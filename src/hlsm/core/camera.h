@@ -1,5 +1,5 @@
 #pragma once
-// HLSM's camera and map frame (hlsm_reference.md §1): 300x300 pixels, 60 degree field of
+// HLSM's camera and map frame (docs/mapping.md): 300x300 pixels, 60 degree field of
 // view (f = 259.8 px, principal point 150, 150); the map frame is right-handed with z up,
 // x along the agent's starting heading, y to its left, origin on the floor under its
 // starting position. Yaw turns left positive; pitch is positive looking down.

@@ -25,7 +25,7 @@ inline std::array<int, 2> grid_forward(int rotation) {
   }
 }
 
-// The map frame of an episode (HLSM's, hlsm_reference.md §1) in AI2-THOR's world: origin
+// The map frame of an episode (HLSM's; docs/mapping.md) in AI2-THOR's world: origin
 // on the floor under the agent's start, x along its starting heading, y to its left, z up.
 // `start_*` are the agent's THOR position and rotation (degrees) at the start; the floor
 // lies 1.576 m below the camera, which is 0.675 m above the agent's y.

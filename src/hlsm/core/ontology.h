@@ -1,7 +1,7 @@
 #pragma once
-// HLSM's 124-class segmentation ontology and its affordance class lists
-// (hlsm_reference.md §1-2): 14 structural classes, ALFRED's 108 interactive object
-// types in ALFRED's order, the <InventoryObject> token (122) and Unknown (123).
+// HLSM's 124-class segmentation ontology and its affordance class lists (docs/data.md):
+// 14 structural classes, ALFRED's 108 interactive object types in ALFRED's order, the
+// <InventoryObject> token (122) and Unknown (123).
 
 #include <array>
 #include <cstdint>
@@ -47,7 +47,7 @@ bool is_known_object_type(std::string_view type_name);
 // palette of every segmentation and map picture.
 std::array<std::uint8_t, 3> class_color(int cls);
 
-// Affordance class lists (hlsm_reference.md §2), as class indices.
+// Affordance class lists (the original's definitions, docs/data.md), as class indices.
 struct AffordanceClasses {
   std::vector<int> pickable;
   std::vector<int> receptacle;

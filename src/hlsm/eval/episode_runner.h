@@ -1,8 +1,8 @@
 #pragma once
-// One evaluation episode, as ALFRED's eval_task.py runs it (alfred_reference.md §3): the
-// agent acts until it predicts Stop, the step counter reaches the horizon (1000), or the
-// 10th action fails; the goal is checked once, afterwards. With oracle subgoals, the high
-// level is built from the expert plan of the episode's trajectory.
+// One evaluation episode, as ALFRED's models/eval/eval_task.py runs it: the agent acts
+// until it predicts Stop, the step counter reaches the horizon (1000), or the 10th action
+// fails; the goal is checked once, afterwards. With oracle subgoals, the high level is
+// built from the expert plan of the episode's trajectory.
 
 #include <cstdint>
 #include <string>

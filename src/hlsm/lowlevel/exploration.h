@@ -1,8 +1,8 @@
 #pragma once
-// Explore's goal positions (hlsm_reference.md §4): floor cells on the boundary of what has
-// been observed, away from walls and doors: Floor (max over z) x dilate3x3(unobserved) x
-// not dilate3x3(Wall, Door). If no cell qualifies, cells whose occupancy over z 0..3 sums
-// to exactly 1 (a free floor cell). One cell is sampled uniformly.
+// Explore's goal positions: floor cells on the boundary of what has been observed, away
+// from walls and doors: Floor (max over z) x dilate3x3(unobserved) x not dilate3x3(Wall,
+// Door). If no cell qualifies, cells whose occupancy over z 0..3 sums to exactly 1 (a free
+// floor cell). One cell is sampled uniformly.
 //
 // As in the original (valtsblukis/hlsm, lgp/models/alfred/handcoded_skills/explore_skill.py):
 // a column is unobserved when none of its voxels (any z) is observed; the walls are Wall,

@@ -1,8 +1,8 @@
 #pragma once
-// Explore (hlsm_reference.md §4): look around (3 x RotateLeft); then walk to exploration
-// positions on the boundary of the observed floor (a new one each time one is reached, up
-// to 3 goals and 40 navigation steps), look around again (LookUp, 3 x RotateLeft,
-// LookDown), and repeat. Passes as soon as `found` says the map holds the argument.
+// Explore: look around (3 x RotateLeft); then walk to exploration positions on the boundary
+// of the observed floor (a new one each time one is reached, up to 3 goals and 40
+// navigation steps), look around again (LookUp, 3 x RotateLeft, LookDown), and repeat.
+// Passes as soon as `found` says the map holds the argument.
 
 #include <functional>
 #include <memory>

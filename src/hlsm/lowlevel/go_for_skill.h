@@ -1,7 +1,7 @@
 #pragma once
-// GoFor (hlsm_reference.md §4): ask the interaction pose model where to stand, go there
-// with GoTo (a new pose after 50 steps without arriving), then face the argument mask and
-// tilt toward it. Tried (cell, yaw) pairs are remembered across retries of the subgoal.
+// GoFor: ask the interaction pose model where to stand, go there with GoTo (a new pose
+// after 50 steps without arriving), then face the argument mask and tilt toward it. Tried
+// (cell, yaw) pairs are remembered across retries of the subgoal.
 
 #include <memory>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
-// GoTo (hlsm_reference.md §4): value iteration over the current obstacle map, recomputed
-// every step; the agent takes the best grid action at its cell, turning to its heading
-// first. Passes when Stop is best, fails after a step budget.
+// GoTo: value iteration over the current obstacle map, recomputed every step; the agent
+// takes the best grid action at its cell, turning to its heading first. Passes when Stop is
+// best, fails after a step budget.
 
 #include <vector>
 

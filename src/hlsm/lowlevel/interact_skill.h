@@ -1,8 +1,8 @@
 #pragma once
-// The skill every interaction subgoal runs (hlsm_reference.md §4): Explore until the map
-// holds the argument, GoFor an interaction pose, send the interaction with the first-person
-// mask made from the 3D argument mask (not sent, and the skill fails, if the mask is
-// empty), tilt back to the nominal pitch, and pass or fail by the environment's answer.
+// The skill every interaction subgoal runs: Explore until the map holds the argument, GoFor
+// an interaction pose, send the interaction with the first-person mask made from the 3D
+// argument mask (not sent, and the skill fails, if the mask is empty), tilt back to the
+// nominal pitch, and pass or fail by the environment's answer.
 
 #include <functional>
 #include <memory>

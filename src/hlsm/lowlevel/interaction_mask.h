@@ -1,10 +1,10 @@
 #pragma once
-// The first-person interaction mask of a subgoal (hlsm_reference.md §4): for every pixel,
-// the 3D argument mask gathered at each of the 50 depth-bin depths along the pixel's ray
-// (b x 0.1 m, deeper than 0.5 m: b = 6..49), summed, clamped to [0, 1] and normalised by
-// its maximum over the image; times the semantic match (the argument class's probability
-// in the segmentation, normalised by its maximum); above 0.3 the pixel is in the mask.
-// The percept's depth is not used: every bin counts, as in the original.
+// The first-person interaction mask of a subgoal: for every pixel, the 3D argument mask
+// gathered at each of the 50 depth-bin depths along the pixel's ray (b x 0.1 m, deeper than
+// 0.5 m: b = 6..49), summed, clamped to [0, 1] and normalised by its maximum over the
+// image; times the semantic match (the argument class's probability in the segmentation,
+// normalised by its maximum); above 0.3 the pixel is in the mask. The percept's depth is
+// not used: every bin counts, as in the original.
 
 #include <cstdint>
 #include <vector>

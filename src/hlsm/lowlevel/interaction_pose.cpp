@@ -5,20 +5,20 @@
 #include <cmath>
 #include <stdexcept>
 
-// A hand-written stand-in for HLSM's learned NavModel (hlsm_reference.md §4), which
-// predicts P(position), P(yaw | position) and a pitch regression from the affordance and
-// argument features. What it keeps from the original's GoFor
-// (valtsblukis/hlsm lgp/models/alfred/handcoded_skills/go_for.py): goals are sampled, not
-// taken at the argmax, only on obstacle-free, observed floor, and never at a (position,
-// yaw) already tried for this subgoal; yaw is one of the 4 quarter turns; pitch is
-// clamped. Its hand-coded predecessor there (_construct_cost_function_manual) scored cells
-// by distance (nominal 0.8 m) and axis alignment to the mask's argmax voxel; here cells are
-// scored by distance to the mask within a reach window and by whether a heading sees it.
-// "Observed floor" differs: the original takes cells whose floor level holds Floor/Rug
-// semantics (get_observability_map_2d(floor_only=True), hlsm_state_repr.py); here a cell
-// stands if any voxel of its column was observed and the obstacle map leaves it free,
-// which does not depend on the floor's segmentation. There is no line-of-sight test: the
-// reach is short (1.25 m) and the environment reports an interaction that fails.
+// A hand-written stand-in for HLSM's learned NavModel, which predicts P(position), P(yaw |
+// position) and a pitch regression from the affordance and argument features. What it keeps
+// from the original's GoFor (valtsblukis/hlsm
+// lgp/models/alfred/handcoded_skills/go_for.py): goals are sampled, not taken at the
+// argmax, only on obstacle-free, observed floor, and never at a (position, yaw) already
+// tried for this subgoal; yaw is one of the 4 quarter turns; pitch is clamped. Its
+// hand-coded predecessor there (_construct_cost_function_manual) scored cells by distance
+// (nominal 0.8 m) and axis alignment to the mask's argmax voxel; here cells are scored by
+// distance to the mask within a reach window and by whether a heading sees it. "Observed
+// floor" differs: the original takes cells whose floor level holds Floor/Rug semantics
+// (get_observability_map_2d(floor_only=True), hlsm_state_repr.py); here a cell stands if
+// any voxel of its column was observed and the obstacle map leaves it free, which does not
+// depend on the floor's segmentation. There is no line-of-sight test: the reach is short
+// (1.25 m) and the environment reports an interaction that fails.
 
 namespace hlsm {
 

@@ -1,7 +1,7 @@
 #pragma once
 // GoFor's interaction pose: where to stand, which way to face and how far to tilt so the
 // subgoal's 3D argument mask is within reach and in view. The interface is the one the
-// learned navigation model (hlsm_reference.md §4, NavModel) will implement; for now a
+// learned navigation model (the original's NavModel) will implement; for now a
 // hand-written sampler stands behind it.
 
 #include <optional>

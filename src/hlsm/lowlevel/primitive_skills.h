@@ -1,6 +1,6 @@
 #pragma once
-// The simplest skills (hlsm_reference.md §4): Init turns a full circle, RotateToYaw turns
-// to a heading the short way, TiltToPitch looks up or down in 15 degree steps.
+// The simplest skills: Init turns a full circle, RotateToYaw turns to a heading the short
+// way, TiltToPitch looks up or down in 15 degree steps.
 
 #include "hlsm/lowlevel/skill.h"
 

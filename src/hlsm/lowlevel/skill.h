@@ -1,5 +1,5 @@
 #pragma once
-// HLSM's low-level controller pi_L is a set of skills (paper §4.4, hlsm_reference.md §4),
+// HLSM's low-level controller pi_L is a set of skills (paper §4.4; docs/agent.md),
 // each a small state machine behind one interface: called once per agent step with what
 // the agent knows now, it returns the next action, or says it has passed or failed. A skill
 // that finishes returns without an action, so its parent can go on within the same step.
@@ -41,7 +41,7 @@ struct SkillStep {
 
 // What the agent has learnt about moving, kept for the whole episode: "bumper" cells (the
 // targets of MoveAheads that failed) are obstacles, and moves that failed from a cell are
-// penalised there (hlsm_reference.md §4, GoTo).
+// penalised there (GoTo's move penalty, docs/agent.md).
 class NavigationMemory {
  public:
   // After each MoveAhead from `from` along `heading`.

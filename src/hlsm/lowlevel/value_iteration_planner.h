@@ -1,9 +1,9 @@
 #pragma once
-// GoTo's planner (hlsm_reference.md §4): fixed value iteration on the 61x61 grid, not a
-// learned network. Five actions (a step along each heading, and Stop); a step reaches the
-// intended cell with probability 0.92 and each other cell of the 3x3 neighbourhood with
-// 0.01. Obstacles are terminal with reward -0.9; Stop earns 0.001 + the goal reward of its
-// cell; a step in unobserved space costs 0.02. gamma 0.99, 122 iterations.
+// GoTo's planner: fixed value iteration on the 61x61 grid, not a learned network. Five
+// actions (a step along each heading, and Stop); a step reaches the intended cell with
+// probability 0.92 and each other cell of the 3x3 neighbourhood with 0.01. Obstacles are
+// terminal with reward -0.9; Stop earns 0.001 + the goal reward of its cell; a step in
+// unobserved space costs 0.02. gamma 0.99, 122 iterations.
 //
 // As in the original (valtsblukis/hlsm, lgp/models/alfred/handcoded_skills/go_to.py):
 // Jacobi sweeps from V = 0; Stop is terminal everywhere and also pays the obstacle reward

@@ -1,8 +1,8 @@
 #pragma once
-// HLSM's depth confidence mask (hlsm_reference.md §1): depth is a distribution over 50
-// bins of 0.1 m; a pixel's MLE depth is trusted when the spread between the 5th and 95th
-// percentiles is below 0.3 x the expected depth, or below 1.0 x it where the current
-// subgoal's argument class is segmented (> 0.5). Untrusted pixels are not projected.
+// HLSM's depth confidence mask: depth is a distribution over 50 bins of 0.1 m; a pixel's
+// MLE depth is trusted when the spread between the 5th and 95th percentiles is below 0.3 x
+// the expected depth, or below 1.0 x it where the current subgoal's argument class is
+// segmented (> 0.5). Untrusted pixels are not projected.
 
 #include <array>
 

@@ -1,8 +1,8 @@
 #pragma once
-// The agent's pose by dead reckoning (hlsm_reference.md §1), never read from the
-// simulator: from the start (yaw 0, pitch 30 degrees down, camera 1.576 m above the
-// floor), each successful MoveAhead adds 0.25 m along the heading, RotateLeft/Right turn
-// by +-90 degrees, LookDown/LookUp tilt by +-15 degrees. Failed actions change nothing.
+// The agent's pose by dead reckoning, never read from the simulator: from the start (yaw 0,
+// pitch 30 degrees down, camera 1.576 m above the floor), each successful MoveAhead adds
+// 0.25 m along the heading, RotateLeft/Right turn by +-90 degrees, LookDown/LookUp tilt by
+// +-15 degrees. Failed actions change nothing.
 
 #include "hlsm/core/camera.h"
 #include "hlsm/env/action.h"

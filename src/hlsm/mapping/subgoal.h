@@ -1,5 +1,5 @@
 #pragma once
-// A subgoal of HLSM's high level (paper §4.3, hlsm_reference.md §3): a type, an argument
+// A subgoal of HLSM's high level (paper §4.3): a type, an argument
 // class and a 3D argument mask over the voxel map.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The subgoal-history tensor H (paper eq. 2, hlsm_reference.md §3): for the subgoals
+// The subgoal-history tensor H (paper eq. 2): for the subgoals
 // completed so far, the cumulative sum of (type one-hot x 3D argument mask), max over z:
 // 9 channels over the 61x61 floor plan. In training it lags one step, so the subgoal being
 // predicted is not in it.

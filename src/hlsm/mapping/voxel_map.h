@@ -1,7 +1,7 @@
 #pragma once
 // HLSM's persistent semantic voxel map and its observation model (paper §4.1-4.2,
-// hlsm_reference.md §1-2): a 61x61x10 grid of 0.25 m voxels over 124 classes, in the map
-// frame, with the start's floor cell at the centre. Each frame's points are projected into
+// docs/mapping.md): a 61x61x10 grid of 0.25 m voxels over 124 classes, in the map frame,
+// with the start's floor cell at the centre. Each frame's points are projected into
 // voxels (features pooled and clamped to [0, 1]; occupied from 10 points), voxel centres
 // are projected into the image to decide what is observed (half a voxel of tolerance), and
 // observed voxels take the new values while the rest keep theirs (eq. 1). An update touches
