@@ -49,8 +49,8 @@ double projected_points_iou(const std::vector<Vec3>& points, const AgentState& a
 
 // Whether a recorded bbox, away from the image's border, is a line at least
 // kMinHiddenAspect times as wide as tall: the top of an object whose rest an edge in front
-// of it hides (FloorPlan27's fridge shows slices as lines 3-4 pixels high along one row, a
-// shelf's edge; seen from above, a slice's box projects at least about half as tall as wide).
+// of it hides (a slice behind a fridge shelf's edge shows as a line a few pixels high; seen
+// whole from above, a slice's box projects at least about half as tall as wide).
 inline constexpr double kMinHiddenAspect = 4.0;
 bool hidden_below(const AlfredBbox& recorded);
 // Bbox IoU of a box with a recorded bbox whose bottom is an edge that hides what lies below

@@ -330,7 +330,7 @@ std::optional<Vec3> drop_sample(const SimObject& object, const SimObject& recept
     return std::nullopt;
   }
   // A location outside the receptacle is a bbox that misled (partly hidden by a shelf or
-  // the door's edge: FloorPlan1's lettuces came out 0.4 m to the fridge's side).
+  // the door's edge, it puts the object far to the receptacle's side).
   const Vec3 local =
       receptacle.box.to_local(*at - Vec3(0.0, object.box.center.y() - object.box.min_y(), 0.0));
   if (((local.cwiseAbs() - receptacle.box.half_extents).array() > kDropSampleSlack).any()) {

@@ -47,10 +47,9 @@ SliceRow turned_row(const SliceRow& row, const Vec3& half_extents, int quarter_t
 void turn_slice_rows(SceneAsset* asset, const std::map<std::string, int>& quarter_turns);
 // Per floor plan, the sliceable types whose slices lie in a row turned from the type's: the
 // type's row fits the slices of most scenes, yet a scene's model may be cut along another
-// axis (FloorPlan5's tomatoes: 1 of 9 fresh slice pickups nearest the row's slice, 9 of 9
-// with the row turned a quarter). With kMinCalibrationSamples fresh slice pickups, the
-// quarter turn (1, 2 or 3) of the row that makes the nearest slice the recorded one
-// kMinIouGain more often and for kMinSliceTurnGain more pickups, for turn_slice_rows.
+// axis. With kMinCalibrationSamples fresh slice pickups, the quarter turn (1, 2 or 3) of
+// the row that makes the nearest slice the recorded one kMinIouGain more often and for
+// kMinSliceTurnGain more pickups, for turn_slice_rows.
 // `assets` carry the rows of `fits`; `report` gets the fits as JSON.
 inline constexpr int kMinSliceTurnGain = 2;
 std::map<std::string, std::map<std::string, int>> calibrate_scene_slice_turns(

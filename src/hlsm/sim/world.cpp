@@ -52,7 +52,8 @@ constexpr double kCollisionSlack = 0.02;
 // occupant at the same depth from the agent: a step in depth costs as much as five across.
 constexpr double kDepthCost = 25.0;
 // In a basin, what lies flat (cutlery: boxes under 2 cm high) does not take a spawn point:
-// what is put over it rests on it (FloorPlan30's butter knife on a spoon in ALFRED's frame).
+// AI2-THOR drops its spawn points onto what lies under them, so what is put over it rests
+// on it.
 constexpr double kFlatHalfHeight = 0.01;
 constexpr int kFreePointSteps = 48;  // per axis, over the container's floor
 
@@ -534,7 +535,7 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
       // over train's bboxes is within 1 cm of the box centre, horizontally), on the floor a
       // Microwave's box sets 0.10 m above its bottom, in a fridge on a shelf about
       // kShelfBelowAgent under the agent's height, and elsewhere (a garbage can, a drawer,
-      // a cabinet) at the bottom: FloorPlan419's spray bottle stood halfway up its can.
+      // a cabinet) at the bottom, which has no shelves.
       local.x() = 0.0;
       local.z() = 0.0;
       const bool microwave = objects_[receptacle].type == "Microwave";
@@ -606,8 +607,7 @@ Vec3 World::beside_what_lies_there(int object, int container, const Vec3& prefer
     }
   }
   // In a basin (a sink, a bowl, a pot) what lies there rests on its curved bottom a few
-  // centimetres higher or lower (FloorPlan16's apple 3 cm above a butter knife's bottom):
-  // there boxes collide by their horizontal extents alone.
+  // centimetres higher or lower, so there boxes collide by their horizontal extents alone.
   const bool basin = placement_of(objects_[container].type) == Placement::kBowl;
   const auto flat = [&](const std::pair<Vec3, Vec3>& other) {
     return basin && other.second.y() < kFlatHalfHeight;
@@ -678,9 +678,8 @@ StepResult World::put(int receptacle) {
   // AI2-THOR places an object in the rotation of its receptacle's trigger box, whatever the
   // hand held: a slice put into an openable (a fridge, a microwave, a cabinet) stands with
   // its cut face towards the openable's front, which for fridges and microwaves is their
-  // model's forward axis. The recorded bboxes of slices picked back out show it (train and
-  // valid_seen: placed bbox IoU in fridges 0.441 -> 0.476, microwaves 0.415 -> 0.446;
-  // held-out valid_unseen 0.262 -> 0.319 and 0.162 -> 0.187).
+  // model's forward axis. The recorded bboxes of slices picked back out show it: a slice in
+  // a fridge or a microwave looks as wide as tall, not edge-on.
   // (A slice's type ends in "Sliced"; an egg's cracked piece has no cut faces.)
   const bool slice = unsliced_type(h.type).size() != h.type.size();
   if (slice && r.front.squaredNorm() > 0.5) {

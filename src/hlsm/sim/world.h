@@ -1,8 +1,9 @@
 #pragma once
 // The simulator's world: objects with their state, the agent, the inventory and ALFRED's
-// heated / cooled / cleaned sets, and the semantics of every action (alfred_reference.md
-// §4, as AI2-THOR 2.1 implements them under ALFRED's calls). Geometric: visibility is
-// decided on object boxes; the renderer's instance buffer can take over later.
+// heated / cooled / cleaned sets, and the semantics of every action as AI2-THOR 2.1
+// implements them under ALFRED's calls (docs/simulator.md). Geometric: visibility is decided
+// on object boxes, except for a mask interaction, whose visibility comes from the rendered
+// frame (set_frame_visibility).
 
 #include <map>
 #include <optional>
