@@ -34,7 +34,7 @@ hlsm_module_tests(perception hlsm_perception)
 hlsm_module_tests(highlevel hlsm_highlevel)
 hlsm_module_tests(lowlevel hlsm_lowlevel)
 hlsm_module_tests(agent hlsm_agent)
-hlsm_module_tests(eval hlsm_eval nlohmann_json::nlohmann_json)
+hlsm_module_tests(eval hlsm_eval hlsm_sim nlohmann_json::nlohmann_json)
 hlsm_module_tests(app hlsm_alfred nlohmann_json::nlohmann_json)
 add_dependencies(hlsm_app_tests hlsm)
 

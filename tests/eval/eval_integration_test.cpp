@@ -59,8 +59,8 @@ class EvalIntegration : public ::testing::Test {
     InteractionPoseSampler poses;
     HierarchicalAgent agent(perception.get(), &poses);
     const Trajectory& t = (*trajectories_)[index];
-    return run_oracle_episode(env, agent, library_->scene(t.scene.floor_plan), t, 0, seed,
-                              EpisodeLimits{}, nullptr);
+    env.add_trajectory(t);
+    return run_episode(env, &env, agent, t, 0, seed, EpisodeLimits{}, nullptr);
   }
 
   static inline Renderer* renderer_ = nullptr;

@@ -176,6 +176,11 @@ void run_eval(const EvalOptions& o) {
   env_options.ground_truth_depth = perception->needs_ground_truth_depth();
   env_options.ground_truth_segmentation = perception->needs_ground_truth_segmentation();
   SimEnv env(library, renderer.get(), env_options);
+  for (const Episode& e : episodes) {
+    env.add_trajectory(*e.trajectory);
+  }
+  // The agent sees only the Env; the evaluation's oracle is the simulator's own knowledge.
+  const EpisodeOracle* oracle = &env;
   InteractionPoseSampler pose_model;
   HierarchicalAgent agent(perception.get(), &pose_model);
 
@@ -194,15 +199,14 @@ void run_eval(const EvalOptions& o) {
   ProgressBar bar("eval " + o.split, episodes.size());
   for (std::size_t i = 0; i < episodes.size(); ++i) {
     const Episode& e = episodes[i];
-    const SceneAsset& asset = library.scene(e.trajectory->scene.floor_plan);
     const bool sampled = !o.report.empty() && picture_every > 0 && i % picture_every == 0 &&
                          pictures.size() < static_cast<std::size_t>(o.pictures);
     EpisodeTrace trace;
     const std::uint64_t seed = Rng::derive(o.seed, e.number).next();
     EpisodeLimits limits;
     limits.trace = o.trace;
-    run.episodes.push_back(run_oracle_episode(env, agent, asset, *e.trajectory, e.repeat, seed,
-                                              limits, sampled ? &trace : nullptr));
+    run.episodes.push_back(run_episode(env, oracle, agent, *e.trajectory, e.repeat, seed, limits,
+                                       sampled ? &trace : nullptr));
     if (sampled) {
       pictures.push_back(
           write_episode_pictures(o.report, std::to_string(e.number), i, trace, agent));

@@ -1,4 +1,5 @@
 add_library(hlsm_env
   action.cpp
 )
-target_link_libraries(hlsm_env PUBLIC hlsm_core)
+# hlsm_alfred for the episode oracle's goal check (episode_oracle.h).
+target_link_libraries(hlsm_env PUBLIC hlsm_core hlsm_alfred)

@@ -4,5 +4,5 @@ add_library(hlsm_eval
   episode_runner.cpp
   report.cpp
 )
-target_link_libraries(hlsm_eval PUBLIC hlsm_alfred hlsm_agent hlsm_sim
+target_link_libraries(hlsm_eval PUBLIC hlsm_alfred hlsm_env hlsm_agent
   PRIVATE nlohmann_json::nlohmann_json)

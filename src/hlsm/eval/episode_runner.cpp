@@ -2,12 +2,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <utility>
 
+#include "hlsm/core/error.h"
 #include "hlsm/core/frames.h"
 #include "hlsm/core/ontology.h"
 #include "hlsm/highlevel/oracle_high_level.h"
 #include "hlsm/mapping/map_images.h"
-#include "hlsm/sim/expert_plan.h"
 
 namespace hlsm {
 
@@ -19,16 +20,85 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::vector<OracleStep> oracle_steps(const SceneAsset& asset, const Trajectory& trajectory) {
+// The oracle high level's steps: the expert's interactions as subgoal types and classes.
+std::vector<OracleStep> oracle_steps(const std::vector<ExpertTarget>& targets) {
   std::vector<OracleStep> steps;
-  for (const ExpertInteraction& e : expert_interactions(asset, trajectory)) {
+  for (const ExpertTarget& t : targets) {
+    const auto type = subgoal_type_of(t.action);
+    if (!type) {
+      throw Error("expert target with a non-interaction action " +
+                  std::string(action_name(t.action)));
+    }
     OracleStep step;
-    step.type = *subgoal_type_of(e.action);
-    step.argument_class = class_index(e.object_type);
-    step.target_box = e.box;
+    step.type = *type;
+    step.argument_class = class_index(t.object_type);
+    step.target_box = t.box;
     steps.push_back(step);
   }
   return steps;
+}
+
+// How the action loop ended, and what failed on the way.
+struct LoopOutcome {
+  EpisodeEnd end = EpisodeEnd::kStop;
+  int steps = 0;
+  int failures = 0;
+  int blocked_moves = 0;
+  int failed_interactions = 0;
+  double agent_seconds = 0.0;
+  std::string last_error;  // "<action>: <error>" of the last failed action
+};
+
+void print_trace_line(int step, const HierarchicalAgent& agent, const Action& action,
+                      const Observation& observation) {
+  const Cell c = agent_cell(agent.pose());
+  std::fprintf(stderr, "%4d (%d,%d) yaw %d pitch %d | %-40s | %s%s%s\n", step, c.x, c.y,
+               agent.pose().yaw_quarters(), agent.pose().pitch_degrees(), agent.activity().c_str(),
+               std::string(action_name(action.type)).c_str(),
+               observation.last_action_success ? "" : " FAILED: ",
+               observation.last_action_success ? "" : observation.error.c_str());
+}
+
+// The agent acts from `observation` on until Stop, the horizon or the failure limit.
+LoopOutcome run_actions(Env& env, HierarchicalAgent& agent, Observation observation,
+                        const EpisodeLimits& limits, EpisodeTrace* trace) {
+  LoopOutcome out;
+  while (true) {
+    if (out.steps >= limits.horizon) {
+      out.end = EpisodeEnd::kHorizon;
+      return out;
+    }
+    const auto think = Clock::now();
+    const Action action = agent.act(observation);
+    out.agent_seconds += seconds_since(think);
+    if (trace != nullptr && out.steps % trace->strip_every == 0 &&
+        trace->strip.size() < static_cast<std::size_t>(trace->strip_rows) * kStripWidth * 300 * 3) {
+      const auto row = frame_strip_row(observation.rgb, agent.percept(), agent.map());
+      trace->strip.insert(trace->strip.end(), row.begin(), row.end());
+    }
+    if (action.type == ActionType::kStop) {
+      out.end = EpisodeEnd::kStop;
+      return out;
+    }
+    observation = env.step(action);
+    if (limits.trace) {
+      print_trace_line(out.steps, agent, action, observation);
+    }
+    if (!observation.last_action_success) {
+      ++out.failures;
+      out.last_error = std::string(action_name(action.type)) + ": " + observation.error;
+      if (action.type == ActionType::kMoveAhead) {
+        ++out.blocked_moves;
+      } else if (is_interaction(action.type)) {
+        ++out.failed_interactions;
+      }
+      if (out.failures >= limits.max_failures) {
+        out.end = EpisodeEnd::kFailureLimit;
+        return out;
+      }
+    }
+    ++out.steps;
+  }
 }
 
 }  // namespace
@@ -61,9 +131,14 @@ FailureCategory categorize(bool success, EpisodeEnd end, bool gave_up, bool expl
   return end == EpisodeEnd::kStop ? FailureCategory::kWrongObject : FailureCategory::kHorizon;
 }
 
-EpisodeResult run_oracle_episode(SimEnv& env, HierarchicalAgent& agent, const SceneAsset& asset,
-                                 const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
-                                 const EpisodeLimits& limits, EpisodeTrace* trace) {
+EpisodeResult run_episode(Env& env, const EpisodeOracle* oracle, HierarchicalAgent& agent,
+                          const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
+                          const EpisodeLimits& limits, EpisodeTrace* trace) {
+  if (oracle == nullptr) {
+    throw Error(
+        "oracle subgoals need an episode oracle (the expert plan's targets and ALFRED's goal "
+        "check), which this environment does not provide");
+  }
   const auto start = Clock::now();
   EpisodeResult result;
   result.record.trajectory = trajectory.split_key;
@@ -75,81 +150,34 @@ EpisodeResult run_oracle_episode(SimEnv& env, HierarchicalAgent& agent, const Sc
     result.instruction = trajectory.annotations[repeat_idx].task_desc;
   }
 
-  Observation observation = env.start(trajectory);
-  const AgentState& a = env.world().agent();
-  OracleHighLevel high_level(oracle_steps(asset, trajectory), MapFrame(a.x, a.y, a.z, a.rotation));
+  Observation first = env.reset(episode_key(trajectory, repeat_idx));
+  const ThorPose a = oracle->start_pose();
+  OracleHighLevel high_level(oracle_steps(oracle->expert_targets()),
+                             MapFrame(a.x, a.y, a.z, a.rotation));
   agent.reset(&high_level, seed);
+  const LoopOutcome loop = run_actions(env, agent, std::move(first), limits, trace);
 
-  int steps = 0;
-  int failures = 0;
-  int blocked_moves = 0;
-  int failed_interactions = 0;
-  double agent_seconds = 0.0;
-  std::string last_error;
-  EpisodeEnd end = EpisodeEnd::kStop;
-  while (true) {
-    if (steps >= limits.horizon) {
-      end = EpisodeEnd::kHorizon;
-      break;
-    }
-    const auto think = Clock::now();
-    const Action action = agent.act(observation);
-    agent_seconds += seconds_since(think);
-    if (trace != nullptr && steps % trace->strip_every == 0 &&
-        trace->strip.size() < static_cast<std::size_t>(trace->strip_rows) * kStripWidth * 300 * 3) {
-      const auto row = frame_strip_row(observation.rgb, agent.percept(), agent.map());
-      trace->strip.insert(trace->strip.end(), row.begin(), row.end());
-    }
-    if (action.type == ActionType::kStop) {
-      end = EpisodeEnd::kStop;
-      break;
-    }
-    observation = env.step(action);
-    if (limits.trace) {
-      const Cell c = agent_cell(agent.pose());
-      std::fprintf(stderr, "%4d (%d,%d) yaw %d pitch %d | %-40s | %s%s%s\n", steps, c.x, c.y,
-                   agent.pose().yaw_quarters(), agent.pose().pitch_degrees(),
-                   agent.activity().c_str(), std::string(action_name(action.type)).c_str(),
-                   observation.last_action_success ? "" : " FAILED: ",
-                   observation.last_action_success ? "" : observation.error.c_str());
-    }
-    if (!observation.last_action_success) {
-      ++failures;
-      last_error = std::string(action_name(action.type)) + ": " + observation.error;
-      if (action.type == ActionType::kMoveAhead) {
-        ++blocked_moves;
-      } else if (is_interaction(action.type)) {
-        ++failed_interactions;
-      }
-      if (failures >= limits.max_failures) {
-        end = EpisodeEnd::kFailureLimit;
-        break;
-      }
-    }
-    ++steps;
-  }
-
-  const GoalProgress goal = env.goal_progress();
+  const GoalProgress goal = oracle->goal_progress();
   result.record.success = goal.satisfied();
   result.record.goal_conditions_met = goal.met;
   result.record.goal_conditions_total = goal.total;
-  result.record.steps = steps;
-  result.end = end;
-  result.failed_actions = failures;
+  result.record.steps = loop.steps;
+  result.end = loop.end;
+  result.failed_actions = loop.failures;
   result.subgoals_done = agent.subgoals_done();
   result.subgoals_failed = agent.subgoals_failed();
-  result.category = categorize(result.record.success, end, agent.gave_up(), agent.exploring(),
-                               agent.last_failure(), blocked_moves, failed_interactions);
+  result.category = categorize(result.record.success, loop.end, agent.gave_up(), agent.exploring(),
+                               agent.last_failure(), loop.blocked_moves, loop.failed_interactions);
   if (result.category != FailureCategory::kNone) {
     result.failure_detail = "while " + agent.activity();
     if (!agent.last_failure_detail().empty()) {
       result.failure_detail += "; last failed subgoal " + agent.last_failure_detail();
     }
-    if (!last_error.empty()) {
-      result.failure_detail += "; last failed action " + last_error;
+    if (!loop.last_error.empty()) {
+      result.failure_detail += "; last failed action " + loop.last_error;
     }
   }
-  result.agent_seconds = agent_seconds;
+  result.agent_seconds = loop.agent_seconds;
   result.wall_seconds = seconds_since(start);
   return result;
 }

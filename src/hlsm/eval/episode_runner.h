@@ -1,8 +1,9 @@
 #pragma once
 // One evaluation episode, as ALFRED's eval_task.py runs it (alfred_reference.md §3): the
 // agent acts until it predicts Stop, the step counter reaches the horizon (1000), or the
-// 10th action fails; the goal is checked once, afterwards. With oracle subgoals, the high
-// level is built from the expert plan of the episode's trajectory.
+// 10th action fails; the goal is checked once, afterwards. The runner drives only the
+// abstract Env; what it needs beyond observations (the expert targets of oracle subgoals,
+// the goal check) it asks of the EpisodeOracle, which the agent never sees.
 
 #include <cstdint>
 #include <string>
@@ -10,9 +11,9 @@
 
 #include "hlsm/agent/hierarchical_agent.h"
 #include "hlsm/alfred/trajectory.h"
+#include "hlsm/env/env.h"
+#include "hlsm/env/episode_oracle.h"
 #include "hlsm/eval/episode_result.h"
-#include "hlsm/sim/scene_asset.h"
-#include "hlsm/sim/sim_env.h"
 
 namespace hlsm {
 
@@ -34,9 +35,11 @@ struct EpisodeTrace {
 FailureCategory categorize(bool success, EpisodeEnd end, bool gave_up, bool exploring,
                            SkillFailure last, int blocked_moves, int failed_interactions);
 
-// Runs the episode `repeat_idx` of `trajectory` with oracle subgoals; `trace` may be null.
-EpisodeResult run_oracle_episode(SimEnv& env, HierarchicalAgent& agent, const SceneAsset& asset,
-                                 const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
-                                 const EpisodeLimits& limits, EpisodeTrace* trace);
+// Runs the episode `repeat_idx` of `trajectory`, started by env.reset(episode_key(...)),
+// with oracle subgoals from `oracle` (the one high level so far), which also checks the goal;
+// throws hlsm::Error without an oracle (nullptr). `trace` may be null.
+EpisodeResult run_episode(Env& env, const EpisodeOracle* oracle, HierarchicalAgent& agent,
+                          const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
+                          const EpisodeLimits& limits, EpisodeTrace* trace);
 
 }  // namespace hlsm

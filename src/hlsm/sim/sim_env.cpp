@@ -2,6 +2,7 @@
 
 #include "hlsm/core/error.h"
 #include "hlsm/sim/episode_setup.h"
+#include "hlsm/sim/expert_plan.h"
 #include "hlsm/sim/frame_images.h"
 
 namespace hlsm {
@@ -15,7 +16,7 @@ SimEnv::SimEnv(const SceneLibrary& library, Renderer* renderer, SimEnvOptions op
 
 void SimEnv::add_trajectory(const Trajectory& trajectory) {
   for (std::size_t r = 0; r < std::max<std::size_t>(1, trajectory.annotations.size()); ++r) {
-    episodes_[trajectory.split_key + "/" + std::to_string(r)] = &trajectory;
+    episodes_[episode_key(trajectory, static_cast<int>(r))] = &trajectory;
   }
 }
 
@@ -35,6 +36,8 @@ Observation SimEnv::start(const Trajectory& trajectory) {
   }
   trajectory_ = &trajectory;
   world_ = make_episode_world(asset, trajectory);
+  const AgentState& a = world_.agent();
+  start_ = ThorPose{a.x, a.y, a.z, a.rotation};
   last_result_ = StepResult::ok();
   return observe();
 }
@@ -63,11 +66,33 @@ Observation SimEnv::step(const Action& action) {
   return observe();
 }
 
-GoalProgress SimEnv::goal_progress() const {
+const Trajectory& SimEnv::planned_trajectory() const {
   if (trajectory_ == nullptr || !trajectory_->has_plan()) {
-    throw Error("goal check without an episode that has a plan");
+    throw Error("episode oracle without an episode that has a plan");
   }
-  return goal_conditions_met(*trajectory_->task_type, GoalTargets::from(*trajectory_->pddl_params),
+  return *trajectory_;
+}
+
+ThorPose SimEnv::start_pose() const {
+  if (trajectory_ == nullptr) {
+    throw Error("SimEnv::start_pose before reset");
+  }
+  return start_;
+}
+
+std::vector<ExpertTarget> SimEnv::expert_targets() const {
+  const Trajectory& trajectory = planned_trajectory();
+  std::vector<ExpertTarget> targets;
+  for (const ExpertInteraction& e :
+       expert_interactions(library_.scene(trajectory.scene.floor_plan), trajectory)) {
+    targets.push_back(ExpertTarget{e.action, e.object_type, e.box});
+  }
+  return targets;
+}
+
+GoalProgress SimEnv::goal_progress() const {
+  const Trajectory& trajectory = planned_trajectory();
+  return goal_conditions_met(*trajectory.task_type, GoalTargets::from(*trajectory.pddl_params),
                              world_.snapshot());
 }
 
