@@ -111,6 +111,34 @@ TEST_F(EvalIntegration, EpisodesFollowAlfredsLimitsAndMostSucceed) {
   EXPECT_GE(successes, n / 2);
 }
 
+// The simulator as the evaluation's oracle: episodes by key, the start pose kept while the
+// agent moves, one expert target per expert interaction, the goal unmet at the start.
+TEST_F(EvalIntegration, TheSimulatorIsTheEpisodesOracle) {
+  SimEnv env(*library_, renderer_);
+  EXPECT_THROW(env.start_pose(), Error);
+  EXPECT_THROW(env.goal_progress(), Error);
+  const Trajectory& t = (*trajectories_)[3];
+  env.add_trajectory(t);
+  EXPECT_THROW(env.reset(episode_key(t, static_cast<int>(t.annotations.size()))), Error);
+  env.reset(episode_key(t, 0));
+  const ThorPose start = env.start_pose();
+  EXPECT_EQ(start.x, env.world().agent().x);
+  EXPECT_EQ(start.z, env.world().agent().z);
+  EXPECT_EQ(start.rotation, env.world().agent().rotation);
+  EXPECT_TRUE(env.step(Action::navigation(ActionType::kRotateLeft)).last_action_success);
+  EXPECT_EQ(env.start_pose().rotation, start.rotation);
+  EXPECT_NE(env.world().agent().rotation, start.rotation);
+
+  std::size_t interactions = 0;
+  for (const LowAction& a : t.low_actions) {
+    interactions += a.is_interaction() ? 1 : 0;
+  }
+  EXPECT_EQ(env.expert_targets().size(), interactions);
+  const GoalProgress goal = env.goal_progress();
+  EXPECT_GT(goal.total, 0);
+  EXPECT_FALSE(goal.satisfied());
+}
+
 TEST(Categorize, FollowsHowTheEpisodeEnded) {
   EXPECT_EQ(categorize(true, EpisodeEnd::kStop, false, false, SkillFailure::kNone, 0, 0),
             FailureCategory::kNone);

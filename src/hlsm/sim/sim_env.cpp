@@ -68,7 +68,8 @@ Observation SimEnv::step(const Action& action) {
 
 const Trajectory& SimEnv::planned_trajectory() const {
   if (trajectory_ == nullptr || !trajectory_->has_plan()) {
-    throw Error("episode oracle without an episode that has a plan");
+    throw Error(
+        "the episode oracle needs a running episode with an expert plan (not a test split)");
   }
   return *trajectory_;
 }
