@@ -622,56 +622,28 @@ void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_pos
   }
 }
 
-}  // namespace
+// The movable reference a metadata object gives: only its yaw is undone, since its tilts
+// encode how the newer asset's mesh is modelled (a 5.0 butter knife lies flat at z = 90,
+// a 2.1 one at z = 0), so the box keeps the reference's resting shape and turns with the pose.
+MovableReference movable_reference(const MetadataObject& m) {
+  MovableReference r;
+  r.object_type = m.object_type;
+  r.position = m.position;
+  const Mat3 rotation = yaw_rotation(m.rotation.y());
+  r.half_extents = m.box.half_extents;
+  r.pivot_to_center = rotation.transpose() * (m.box.center - m.position);
+  r.local_axes = rotation.transpose() * m.box.axes;
+  r.flags = m.flags;
+  r.is_open = m.is_open;
+  r.is_toggled = m.is_toggled;
+  return r;
+}
 
-SceneAsset build_scene_asset(const SceneSources& s) {
-  SceneAsset asset;
-  asset.floor_plan = s.floor_plan;
-  asset.scene_num = s.scene_num;
-  asset.room_type = room_type_of(s.scene_num);
-
-  const std::set<std::string> none;
-  const std::set<std::string>& movable_types = s.movable_types != nullptr ? *s.movable_types : none;
-  std::vector<const MetadataObject*> statics;
-  for (const MetadataObject& m : s.metadata) {
-    if (m.flags.pickupable || movable_types.count(m.object_type) > 0) {
-      MovableReference r;
-      r.object_type = m.object_type;
-      r.position = m.position;
-      // Only the reference's yaw is undone: its tilts encode how the newer asset's mesh is
-      // modelled (a 5.0 butter knife lies flat at z = 90, a 2.1 one at z = 0), so the box
-      // keeps the reference's resting shape and turns with the pose.
-      const Mat3 rotation = yaw_rotation(m.rotation.y());
-      r.half_extents = m.box.half_extents;
-      r.pivot_to_center = rotation.transpose() * (m.box.center - m.position);
-      r.local_axes = rotation.transpose() * m.box.axes;
-      r.flags = m.flags;
-      r.is_open = m.is_open;
-      r.is_toggled = m.is_toggled;
-      asset.movables.push_back(std::move(r));
-    } else {
-      statics.push_back(&m);
-    }
-  }
-
-  // Tie ALFRED's static ids to metadata objects: exact ids first, then, per type, the
-  // assignment of least total distance; a nearest match is moved to where ALFRED's id puts it.
-  const std::vector<Reference> refs = static_references(s, movable_types);
-  std::vector<int> assigned_ref(statics.size(), -1);
-  std::vector<int> ref_match(refs.size(), -1);
-  std::unordered_map<std::string, int> static_by_id;
-  for (std::size_t i = 0; i < statics.size(); ++i) {
-    static_by_id[statics[i]->object_id] = static_cast<int>(i);
-  }
-  for (std::size_t r = 0; r < refs.size(); ++r) {
-    const auto it = static_by_id.find(refs[r].id);
-    if (it != static_by_id.end() && statics[it->second]->object_type == refs[r].type) {
-      ref_match[r] = it->second;
-      assigned_ref[it->second] = static_cast<int>(r);
-    }
-  }
-  // Per type, the assignment of the least total distance (greedy nearest pairs mismatch a
-  // re-laid-out dresser's rows when its pivots moved: each drawer took the one above).
+// Per type, the assignment of least total distance between the references and the
+// statics not yet tied.
+void match_by_type(const std::vector<Reference>& refs,
+                   const std::vector<const MetadataObject*>& statics, std::vector<int>* ref_match,
+                   std::vector<int>* assigned_ref) {
   std::set<std::string> types;
   for (const Reference& r : refs) {
     types.insert(r.type);
@@ -680,12 +652,12 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     std::vector<int> rows;
     std::vector<int> cols;
     for (std::size_t r = 0; r < refs.size(); ++r) {
-      if (ref_match[r] < 0 && refs[r].type == type) {
+      if ((*ref_match)[r] < 0 && refs[r].type == type) {
         rows.push_back(static_cast<int>(r));
       }
     }
     for (std::size_t i = 0; i < statics.size(); ++i) {
-      if (assigned_ref[i] < 0 && statics[i]->object_type == type) {
+      if ((*assigned_ref)[i] < 0 && statics[i]->object_type == type) {
         cols.push_back(static_cast<int>(i));
       }
     }
@@ -701,16 +673,20 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     const std::vector<int> chosen = min_cost_assignment(cost);
     for (std::size_t a = 0; a < rows.size(); ++a) {
       if (chosen[a] >= 0) {
-        ref_match[rows[a]] = cols[chosen[a]];
-        assigned_ref[cols[chosen[a]]] = rows[a];
+        (*ref_match)[rows[a]] = cols[chosen[a]];
+        (*assigned_ref)[cols[chosen[a]]] = rows[a];
       }
     }
   }
+}
 
-  // Ids left over: an unreferenced metadata object of another type of the same kind
-  // standing at the id's place is the same furniture under its newer name.
+// Ids left over: an unreferenced metadata object of another type of the same kind standing
+// within kRenamedReach of the id's place.
+void match_renamed(const std::vector<Reference>& refs,
+                   const std::vector<const MetadataObject*>& statics, std::vector<int>* ref_match,
+                   std::vector<int>* assigned_ref) {
   for (std::size_t r = 0; r < refs.size(); ++r) {
-    if (ref_match[r] >= 0) {
+    if ((*ref_match)[r] >= 0) {
       continue;
     }
     int nearest = -1;
@@ -718,94 +694,117 @@ SceneAsset build_scene_asset(const SceneSources& s) {
     for (std::size_t i = 0; i < statics.size(); ++i) {
       const double d =
           horizontal_offset(refs[r].position, id_position(statics[i]->object_id)).norm();
-      if (assigned_ref[i] < 0 && d <= best && same_kind(refs[r].type, statics[i]->object_type)) {
+      if ((*assigned_ref)[i] < 0 && d <= best && same_kind(refs[r].type, statics[i]->object_type)) {
         best = d;
         nearest = static_cast<int>(i);
       }
     }
     if (nearest >= 0) {
-      ref_match[r] = nearest;
-      assigned_ref[nearest] = static_cast<int>(r);
+      (*ref_match)[r] = nearest;
+      (*assigned_ref)[nearest] = static_cast<int>(r);
     }
   }
+}
 
-  auto make_object = [](const MetadataObject& m) {
-    StaticObject o;
-    o.object_id = m.object_id;
-    o.object_type = m.object_type;
-    o.source_id = m.object_id;
-    o.box = m.box;
-    o.flags = m.flags;
-    o.is_open = m.is_open;
-    o.is_toggled = m.is_toggled;
-    return o;
-  };
+// For each reference, the index of the static it is tied to (-1: none): exact ids first,
+// then, per type, the assignment of least total distance (greedy nearest pairs mismatch a
+// re-laid-out dresser's rows when its pivots moved), then an unreferenced object of another
+// type of the same kind at the id's place (the same furniture under its newer name).
+std::vector<int> match_references(const std::vector<Reference>& refs,
+                                  const std::vector<const MetadataObject*>& statics) {
+  std::vector<int> assigned_ref(statics.size(), -1);
+  std::vector<int> ref_match(refs.size(), -1);
+  std::unordered_map<std::string, int> static_by_id;
   for (std::size_t i = 0; i < statics.size(); ++i) {
-    StaticObject o = make_object(*statics[i]);
-    if (assigned_ref[i] >= 0) {
-      const Reference& ref = refs[assigned_ref[i]];
-      if (ref.id == o.object_id) {
-        o.match = IdMatch::kExact;
-      } else {
-        o.match = ref.type == o.object_type ? IdMatch::kNearest : IdMatch::kRenamed;
-        o.object_type = ref.type;
-        // A drawer's id is its box's centre in 2.1 (as the exact matches show) but not its
-        // pivot in the re-laid-out 5.0 dressers: drawers move by their centres.
-        const Vec3 from = o.object_type == "Drawer" ? o.box.center : id_position(o.object_id);
-        o.box = o.box.translated(horizontal_offset(ref.position, from));
-        o.object_id = ref.id;
-      }
-    }
-    asset.objects.push_back(std::move(o));
+    static_by_id[statics[i]->object_id] = static_cast<int>(i);
   }
-  // Ids the metadata cannot supply: the shape of the nearest object of the type, or the
-  // type's typical size from the asset database, placed at the id.
   for (std::size_t r = 0; r < refs.size(); ++r) {
-    if (ref_match[r] >= 0) {
-      continue;
+    const auto it = static_by_id.find(refs[r].id);
+    if (it != static_by_id.end() && statics[it->second]->object_type == refs[r].type) {
+      ref_match[r] = it->second;
+      assigned_ref[it->second] = static_cast<int>(r);
     }
-    const Reference& ref = refs[r];
-    StaticObject o;
-    o.object_id = ref.id;
-    o.object_type = ref.type;
-    o.match = IdMatch::kSynthesized;
-    const MetadataObject* nearest = nullptr;
-    double best = 1e30;
-    for (const MetadataObject* m : statics) {
-      const double d = (m->position - ref.position).norm();
-      if (m->object_type == ref.type && d < best) {
-        best = d;
-        nearest = m;
-      }
-    }
-    if (nearest != nullptr) {
-      const MetadataObject& m = *nearest;
-      o.box = m.box.translated(horizontal_offset(ref.position, id_position(m.object_id)));
-      o.flags = m.flags;
-      o.source_id = m.object_id;
-    } else {
-      Vec3 half(0.25, 0.25, 0.25);
-      if (s.type_sizes != nullptr) {
-        const auto it = s.type_sizes->find(ref.type);
-        if (it != s.type_sizes->end()) {
-          half = it->second;
-        }
-      }
-      o.box = OrientedBox::axis_aligned(ref.position, half);
-      // Types ALFRED interacts with are receptacles, openables or toggles; Put, Open and
-      // Toggle check the flags, so grant what the expert uses the object for.
-      o.flags.receptacle = true;
-    }
-    asset.objects.push_back(std::move(o));
   }
-  // Synthesized objects without a template, and renamed ones, get their affordances from
-  // how ALFRED uses them.
-  for (StaticObject& o : asset.objects) {
+  match_by_type(refs, statics, &ref_match, &assigned_ref);
+  match_renamed(refs, statics, &ref_match, &assigned_ref);
+  return ref_match;
+}
+
+StaticObject static_object(const MetadataObject& m) {
+  StaticObject o;
+  o.object_id = m.object_id;
+  o.object_type = m.object_type;
+  o.source_id = m.object_id;
+  o.box = m.box;
+  o.flags = m.flags;
+  o.is_open = m.is_open;
+  o.is_toggled = m.is_toggled;
+  return o;
+}
+
+// A metadata object tied to ALFRED's id takes the id and its type, moved to where the id
+// puts it. A drawer's id is its box's centre in 2.1 but not its pivot in the re-laid-out
+// 5.0 dressers: drawers move by their centres.
+void take_reference(const Reference& ref, StaticObject* o) {
+  if (ref.id == o->object_id) {
+    o->match = IdMatch::kExact;
+    return;
+  }
+  o->match = ref.type == o->object_type ? IdMatch::kNearest : IdMatch::kRenamed;
+  o->object_type = ref.type;
+  const Vec3 from = o->object_type == "Drawer" ? o->box.center : id_position(o->object_id);
+  o->box = o->box.translated(horizontal_offset(ref.position, from));
+  o->object_id = ref.id;
+}
+
+// An id the metadata cannot supply: the shape of the nearest object of the type, or the
+// type's typical size from the asset database, placed at the id.
+StaticObject synthesized_object(const Reference& ref,
+                                const std::vector<const MetadataObject*>& statics,
+                                const std::map<std::string, Vec3>* type_sizes) {
+  StaticObject o;
+  o.object_id = ref.id;
+  o.object_type = ref.type;
+  o.match = IdMatch::kSynthesized;
+  const MetadataObject* nearest = nullptr;
+  double best = 1e30;
+  for (const MetadataObject* m : statics) {
+    const double d = (m->position - ref.position).norm();
+    if (m->object_type == ref.type && d < best) {
+      best = d;
+      nearest = m;
+    }
+  }
+  if (nearest != nullptr) {
+    o.box =
+        nearest->box.translated(horizontal_offset(ref.position, id_position(nearest->object_id)));
+    o.flags = nearest->flags;
+    o.source_id = nearest->object_id;
+    return o;
+  }
+  Vec3 half(0.25, 0.25, 0.25);
+  if (type_sizes != nullptr) {
+    if (const auto it = type_sizes->find(ref.type); it != type_sizes->end()) {
+      half = it->second;
+    }
+  }
+  o.box = OrientedBox::axis_aligned(ref.position, half);
+  // Types ALFRED interacts with are receptacles, openables or toggles; Put, Open and
+  // Toggle check the flags, so grant what the expert uses the object for.
+  o.flags.receptacle = true;
+  return o;
+}
+
+// Synthesized objects without a template, and renamed ones, get their affordances from
+// how train's experts use them.
+void grant_used_affordances(const std::vector<const Trajectory*>& trajectories,
+                            std::vector<StaticObject>* objects) {
+  for (StaticObject& o : *objects) {
     if ((o.match != IdMatch::kSynthesized || !o.source_id.empty()) &&
         o.match != IdMatch::kRenamed) {
       continue;
     }
-    for (const Trajectory* t : s.trajectories) {
+    for (const Trajectory* t : trajectories) {
       for (const LowAction& a : t->low_actions) {
         if (a.api_action.receptacle_object_id == o.object_id) {
           o.flags.receptacle = true;
@@ -822,25 +821,29 @@ SceneAsset build_scene_asset(const SceneSources& s) {
       }
     }
   }
+}
 
-  // Floor height and openable fronts.
+// The floor's top, else the lowest start less the agent's height above the floor.
+double floor_height(const std::vector<StaticObject>& objects,
+                    const std::vector<const Trajectory*>& trajectories) {
   double floor_y = 1e30;
-  for (const StaticObject& o : asset.objects) {
+  for (const StaticObject& o : objects) {
     if (o.object_type == "Floor") {
       floor_y = std::min(floor_y, o.box.max_y());
     }
   }
   if (floor_y > 1e29) {
     floor_y = 0.0;
-    for (const Trajectory* t : s.trajectories) {
+    for (const Trajectory* t : trajectories) {
       floor_y = std::min(floor_y, t->scene.init_action.y - kAgentHeightAboveFloor);
     }
   }
-  asset.floor_y = floor_y;
-  asset.ceiling_y = floor_y + 2.6;
+  return floor_y;
+}
 
-  // Navigable: layout cells, the cells beside them the agent's footprint fits on, and the
-  // cells train's experts stand on.
+// Layout cells, the cells beside them the agent's footprint fits on, and the cells train's
+// experts stand on.
+std::vector<std::array<int, 2>> navigable_cells(const SceneSources& s) {
   std::set<std::array<int, 2>> layout;
   for (const auto& p : s.layout.reachable) {
     layout.insert({to_cell(p[0]), to_cell(p[1])});
@@ -852,22 +855,24 @@ SceneAsset build_scene_asset(const SceneSources& s) {
       cells.insert(c);
     }
   }
-  asset.navigable.assign(cells.begin(), cells.end());
+  return {cells.begin(), cells.end()};
+}
 
-  // Fronts of openables, and of coffee machines (drawn open at the front, where the mug
-  // stands).
-  for (StaticObject& o : asset.objects) {
+// Fronts and hinges of openables, and of coffee machines (drawn open at the front, where
+// the mug stands), facing where the layout says an agent opens them, else the nearest
+// navigable cell.
+void set_fronts(const Layout& layout, SceneAsset* asset) {
+  for (StaticObject& o : asset->objects) {
     if (!o.flags.openable && o.object_type != "CoffeeMachine") {
       continue;
     }
-    const auto pose = s.layout.openable.find(o.object_id);
+    const auto pose = layout.openable.find(o.object_id);
     Vec3 toward = o.box.center;
-    if (pose != s.layout.openable.end()) {
+    if (pose != layout.openable.end()) {
       toward = Vec3(pose->second.x, o.box.center.y(), pose->second.z);
     } else {
-      // The nearest navigable cell is where an agent would stand to open it.
       double best = 1e30;
-      for (const auto& c : asset.navigable) {
+      for (const auto& c : asset->navigable) {
         const Vec3 p(c[0] * kGrid, o.box.center.y(), c[1] * kGrid);
         const double d = (p - o.box.center).squaredNorm();
         if (d < best) {
@@ -876,16 +881,24 @@ SceneAsset build_scene_asset(const SceneSources& s) {
         }
       }
     }
-    o.front = facing_axis(o.box, toward, asset.navigable);
+    o.front = facing_axis(o.box, toward, asset->navigable);
     o.hinge = door_hinge(o, toward);
   }
+}
 
-  // Where the scene's trajectories start their movable objects (distinct positions), and
-  // the bottoms of their boxes there (the shape of the nearest metadata object of the type).
+// Where train's trajectories of the scene start their movable objects (distinct
+// positions), and the bottoms of their boxes there (the shape of the nearest metadata
+// object of the type).
+struct MovableStarts {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> bottoms;
+};
+
+MovableStarts movable_starts(const SceneAsset& asset,
+                             const std::vector<const Trajectory*>& trajectories) {
+  MovableStarts starts;
   std::set<std::array<long long, 3>> seen;
-  std::vector<Vec3> movable_positions;
-  std::vector<Vec3> movable_bottoms;
-  for (const Trajectory* t : s.trajectories) {
+  for (const Trajectory* t : trajectories) {
     for (const ObjectPose& p : t->scene.object_poses) {
       const std::array<long long, 3> key = {std::llround(p.position.x * 1000.0),
                                             std::llround(p.position.y * 1000.0),
@@ -894,15 +907,69 @@ SceneAsset build_scene_asset(const SceneSources& s) {
         continue;
       }
       const Vec3 at(p.position.x, p.position.y, p.position.z);
-      movable_positions.push_back(at);
+      starts.positions.push_back(at);
       if (const MovableReference* ref = nearest_movable(asset, p.object_type(), at)) {
         const Mat3 rotation = euler_rotation(Vec3(p.rotation.x, p.rotation.y, p.rotation.z));
-        movable_bottoms.emplace_back(at.x(), posed_box(*ref, at, rotation).min_y(), at.z());
+        starts.bottoms.emplace_back(at.x(), posed_box(*ref, at, rotation).min_y(), at.z());
       }
     }
   }
+  return starts;
+}
+
+// The static objects: the metadata's, tied to ALFRED's ids, then those only ALFRED's ids name.
+void add_static_objects(const SceneSources& s, const std::set<std::string>& movable_types,
+                        const std::vector<const MetadataObject*>& statics, SceneAsset* asset) {
+  const std::vector<Reference> refs = static_references(s, movable_types);
+  const std::vector<int> ref_match = match_references(refs, statics);
+  std::vector<int> assigned_ref(statics.size(), -1);
+  for (std::size_t r = 0; r < refs.size(); ++r) {
+    if (ref_match[r] >= 0) {
+      assigned_ref[ref_match[r]] = static_cast<int>(r);
+    }
+  }
+  for (std::size_t i = 0; i < statics.size(); ++i) {
+    StaticObject o = static_object(*statics[i]);
+    if (assigned_ref[i] >= 0) {
+      take_reference(refs[assigned_ref[i]], &o);
+    }
+    asset->objects.push_back(std::move(o));
+  }
+  for (std::size_t r = 0; r < refs.size(); ++r) {
+    if (ref_match[r] < 0) {
+      asset->objects.push_back(synthesized_object(refs[r], statics, s.type_sizes));
+    }
+  }
+}
+
+}  // namespace
+
+SceneAsset build_scene_asset(const SceneSources& s) {
+  SceneAsset asset;
+  asset.floor_plan = s.floor_plan;
+  asset.scene_num = s.scene_num;
+  asset.room_type = room_type_of(s.scene_num);
+
+  const std::set<std::string> none;
+  const std::set<std::string>& movable_types = s.movable_types != nullptr ? *s.movable_types : none;
+  std::vector<const MetadataObject*> statics;
+  for (const MetadataObject& m : s.metadata) {
+    if (m.flags.pickupable || movable_types.count(m.object_type) > 0) {
+      asset.movables.push_back(movable_reference(m));
+    } else {
+      statics.push_back(&m);
+    }
+  }
+  add_static_objects(s, movable_types, statics, &asset);
+  grant_used_affordances(s.trajectories, &asset.objects);
+  asset.floor_y = floor_height(asset.objects, s.trajectories);
+  asset.ceiling_y = asset.floor_y + 2.6;
+  asset.navigable = navigable_cells(s);
+  set_fronts(s.layout, &asset);
+
+  const MovableStarts starts = movable_starts(asset, s.trajectories);
   // (Before shelves become their boards: what stands on a shelf is in its box.)
-  find_surface_levels(&asset.objects, movable_bottoms);
+  find_surface_levels(&asset.objects, starts.bottoms);
   for (StaticObject& o : asset.objects) {
     flatten_against_wall(&o);
     shelf_board(&o);
@@ -910,7 +977,7 @@ SceneAsset build_scene_asset(const SceneSources& s) {
   clip_basins(&asset.objects);
   clear_basins(&asset.objects);
   raise_lofts(&asset.objects);
-  compute_walls(asset, movable_positions, &asset.walls);
+  compute_walls(asset, starts.positions, &asset.walls);
   return asset;
 }
 
