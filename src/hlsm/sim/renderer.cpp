@@ -5,8 +5,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -499,6 +502,150 @@ std::string egl_error(const char* what) {
          "libegl-mesa0 and libgl1-mesa-dri (bash scripts/setup.sh does)";
 }
 
+// A run of vertices in a buffer, and the world-aligned bounds of their positions.
+struct VertexRange {
+  GLint first = 0;
+  GLsizei count = 0;
+  std::array<float, 3> lo = {0.0f, 0.0f, 0.0f};
+  std::array<float, 3> hi = {0.0f, 0.0f, 0.0f};
+};
+
+// The vertices from `first` to the end.
+VertexRange range_from(const std::vector<Vertex>& vertices, std::size_t first) {
+  VertexRange r;
+  r.first = static_cast<GLint>(first);
+  r.count = static_cast<GLsizei>(vertices.size() - first);
+  r.lo.fill(std::numeric_limits<float>::max());
+  r.hi.fill(std::numeric_limits<float>::lowest());
+  for (std::size_t k = first; k < vertices.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      r.lo[a] = std::min(r.lo[a], vertices[k].position[a]);
+      r.hi[a] = std::max(r.hi[a], vertices[k].position[a]);
+    }
+  }
+  return r;
+}
+
+// Whether no triangle of the range can reach a pixel: the corners of its bounds all lie
+// beyond one plane of the clip volume (`clip`: projection times view, column-major), by a
+// margin far above float rounding, so leaving it out changes no pixel.
+bool outside_view(const VertexRange& r, const std::array<double, 16>& clip) {
+  if (r.count == 0) {
+    return true;
+  }
+  std::array<int, 6> beyond{};  // corners beyond -w <= x, x <= w, ... z <= w
+  for (int corner = 0; corner < 8; ++corner) {
+    double p[3];
+    for (int a = 0; a < 3; ++a) {
+      p[a] = ((corner >> a) & 1) != 0 ? r.hi[a] : r.lo[a];
+    }
+    double v[4];
+    for (int row = 0; row < 4; ++row) {
+      v[row] = clip[row] * p[0] + clip[4 + row] * p[1] + clip[8 + row] * p[2] + clip[12 + row];
+    }
+    for (int a = 0; a < 3; ++a) {
+      const double margin = 1e-3 * (std::abs(v[a]) + std::abs(v[3])) + 1e-6;
+      beyond[2 * a] += v[a] < -v[3] - margin ? 1 : 0;
+      beyond[2 * a + 1] += v[a] > v[3] + margin ? 1 : 0;
+    }
+  }
+  return std::find(beyond.begin(), beyond.end(), 8) != beyond.end();
+}
+
+// Draws in order, as runs of ranges from one buffer: the static buffer's or the frame's.
+struct DrawList {
+  struct Run {
+    bool stream = false;
+    std::vector<GLint> first;
+    std::vector<GLsizei> count;
+  };
+  std::vector<Run> runs;
+
+  void add(bool stream, const VertexRange& r) {
+    if (r.count == 0) {
+      return;
+    }
+    if (runs.empty() || runs.back().stream != stream) {
+      runs.push_back({stream, {}, {}});
+    }
+    Run& run = runs.back();
+    if (!run.first.empty() && run.first.back() + run.count.back() == r.first) {
+      run.count.back() += r.count;  // adjacent in the buffer: one draw
+    } else {
+      run.first.push_back(r.first);
+      run.count.push_back(r.count);
+    }
+  }
+};
+
+bool same_box(const OrientedBox& a, const OrientedBox& b) {
+  return a.center == b.center && a.axes == b.axes && a.half_extents == b.half_extents;
+}
+
+// What a static object's drawn shape depends on of its own state, as it was uploaded: the
+// static buffer's shape stands while the object matches it (toggling is kept too, should
+// a look ever depend on it).
+struct UploadedLook {
+  std::string id;  // empty: not in the static buffer
+  OrientedBox box;
+  Vec3 front = Vec3::Zero();
+  Vec3 hinge = Vec3::Zero();
+  bool is_open = false;
+  bool is_toggled = false;
+  bool is_sliced = false;
+  bool hidden = false;
+
+  UploadedLook() = default;
+  UploadedLook(const SimObject& o, bool now_hidden)
+      : id(o.id),
+        box(o.box),
+        front(o.front),
+        hinge(o.hinge),
+        is_open(o.is_open),
+        is_toggled(o.is_toggled),
+        is_sliced(o.is_sliced),
+        hidden(now_hidden) {}
+
+  bool matches(const SimObject& o, bool now_hidden) const {
+    return !id.empty() && is_open == o.is_open && is_toggled == o.is_toggled &&
+           is_sliced == o.is_sliced && hidden == now_hidden && same_box(box, o.box) &&
+           front == o.front && hinge == o.hinge && id == o.id;
+  }
+};
+
+// What the objects' shapes depend on beside their own state, gathered each frame.
+struct FrameContext {
+  std::vector<char> hidden;             // held, or in or on what is held
+  std::vector<const SimObject*> water;  // basins, for faucets
+  std::vector<OrientedBox> surfaces;    // upright static surfaces, which appliances stand on
+  std::vector<OrientedBox> basins;      // what counter tops are cut around
+
+  // The boxes above, tagged by role: equal keys give the static objects equal shapes.
+  std::pair<std::vector<OrientedBox>, std::vector<int>> key() const {
+    std::pair<std::vector<OrientedBox>, std::vector<int>> k;
+    const auto add = [&](const OrientedBox& b, int role) {
+      k.first.push_back(b);
+      k.second.push_back(role);
+    };
+    for (const OrientedBox& b : basins) {
+      add(b, 0);
+    }
+    for (const OrientedBox& b : surfaces) {
+      add(b, 1);
+    }
+    for (const SimObject* w : water) {
+      add(w->box, w->type == "BathtubBasin" ? 3 : 2);
+    }
+    return k;
+  }
+};
+
+bool same_key(const std::pair<std::vector<OrientedBox>, std::vector<int>>& a,
+              const std::pair<std::vector<OrientedBox>, std::vector<int>>& b) {
+  return a.second == b.second &&
+         std::equal(a.first.begin(), a.first.end(), b.first.begin(), b.first.end(), same_box);
+}
+
 class GlRenderer : public Renderer {
  public:
   GlRenderer(int width, int height) : width_(width), height_(height) {
@@ -547,6 +694,7 @@ class GlRenderer : public Renderer {
   std::string device() const override { return device_; }
 
   void set_scene(const SceneAsset& asset) override {
+    static_stale_ = true;
     room_.clear();
     cuts_.navigable = asset.navigable;
     std::sort(cuts_.navigable.begin(), cuts_.navigable.end());
@@ -612,89 +760,10 @@ class GlRenderer : public Renderer {
              -Vec3::UnitY(), kCeilingInstance, class_index("Ceiling"));
   }
 
-  RenderedFrame render(const World& world) override {
-    // Objects first, the room's large quads last: hidden room pixels then fail the depth
-    // test before shading.
-    std::vector<Vertex> vertices;
-    vertices.reserve(room_.size() + world.objects().size() * 36);
-    const auto& objects = world.objects();
-    std::vector<char> hidden(objects.size(), 0);
-    if (world.held() >= 0) {
-      hidden[world.held()] = 1;
-      for (int c : world.contents(world.held())) {
-        hidden[c] = 1;
-      }
-    }
-    // What a counter's slab is cut around: sinks set in it, and fridges, garbage cans and
-    // tables standing where an L-shaped counter's box reaches.
-    SlabCuts& cuts = cuts_;
-    cuts.basins.clear();
-    std::vector<const SimObject*> water;  // basins, for faucets
-    std::vector<OrientedBox> surfaces;
-    for (const SimObject& o : objects) {
-      if (o.is_static && is_surface_type(o.type) && o.box.axes(1, 1) > 0.99) {
-        surfaces.push_back(o.box);
-      }
-      if (o.type == "SinkBasin" || o.type == "Sink" || o.type == "Fridge" ||
-          o.type == "GarbageCan" || o.type == "SideTable" || o.type == "DiningTable") {
-        cuts.basins.push_back(o.box);
-      }
-      if (is_basin_type(o.type)) {
-        water.push_back(&o);
-      }
-    }
-    for (int i = 0; i < static_cast<int>(objects.size()); ++i) {
-      const SimObject& o = objects[i];
-      // A shelving unit's box encloses its shelves, which are drawn as slabs of their own;
-      // a sink's or bathtub's, its basin, which is what ALFRED's masks name.
-      if (hidden[i] || o.is_sliced || o.type == "Floor" || o.type == "ShelvingUnit" ||
-          ((o.type == "Sink" || o.type == "Bathtub") &&
-           world.find(o.id + "|" + o.type + "Basin") >= 0)) {
-        continue;
-      }
-      if (o.type == "Faucet" && !water.empty()) {
-        const SimObject* nearest = water.front();
-        for (const SimObject* w : water) {
-          if ((w->box.center - o.box.center).squaredNorm() <
-              (nearest->box.center - o.box.center).squaredNorm()) {
-            nearest = w;
-          }
-        }
-        SimObject spout = o;
-        spout.box = faucet_spout(o.box, nearest->box.center, nearest->type == "BathtubBasin");
-        add_object_shape(&vertices, spout, i + 1, cuts);
-        continue;
-      }
-      // What reaches below the floor (a fridge's box) shows its bottom just above it: an
-      // open fridge's inside is the fridge, not the floor. So does an appliance whose box
-      // reaches into the counter it stands on (a microwave's front would show the slab).
-      if (o.box.axes(1, 1) > 0.99) {
-        double support = floor_y_;
-        if (o.is_static && !is_surface_type(o.type)) {
-          for (const OrientedBox& s : surfaces) {
-            const Vec3 local = s.to_local(o.box.center);
-            const double top = s.max_y();
-            if (std::abs(local.x()) <= s.half_extents.x() &&
-                std::abs(local.z()) <= s.half_extents.z() && top > o.box.min_y() &&
-                top < o.box.center.y()) {
-              support = std::max(support, top);
-            }
-          }
-        }
-        if (o.box.min_y() < support + kAboveFloor) {
-          SimObject raised = o;
-          const double top = raised.box.max_y();
-          const double bottom = std::min(support + kAboveFloor, top);
-          raised.box.center.y() = 0.5 * (top + bottom);
-          raised.box.half_extents.y() = 0.5 * (top - bottom);
-          add_object_shape(&vertices, raised, i + 1, cuts);
-          continue;
-        }
-      }
-      add_object_shape(&vertices, o, i + 1, cuts);
-    }
-    vertices.insert(vertices.end(), room_.begin(), room_.end());
+  void set_whole_scene_upload(bool whole) override { whole_scene_ = whole; }
 
+  RenderedFrame render(const World& world) override {
+    const FrameContext context = gather(world);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
     glViewport(0, 0, width_, height_);
     const float clear_color[4] = {0.0f, 0.0f, 0.0f, 1.0f};
@@ -704,9 +773,182 @@ class GlRenderer : public Renderer {
     glClearBufferiv(GL_COLOR, 1, clear_instance);
     glClearBufferfv(GL_COLOR, 2, clear_depth);
     glClear(GL_DEPTH_BUFFER_BIT);
-
     glUseProgram(program_);
-    const AgentState& agent = world.agent();
+    const std::array<double, 16> clip = set_camera(world.agent());
+    if (whole_scene_) {
+      draw_whole_scene(world, context);
+    } else {
+      draw_changes(world, context, clip);
+    }
+    return read_frame();
+  }
+
+ private:
+  // What is held, the basins faucets run into, the surfaces appliances stand on, and what
+  // a counter's slab is cut around: sinks set in it, and fridges, garbage cans and tables
+  // standing where an L-shaped counter's box reaches.
+  FrameContext gather(const World& world) {
+    FrameContext c;
+    const auto& objects = world.objects();
+    c.hidden.assign(objects.size(), 0);
+    if (world.held() >= 0) {
+      c.hidden[world.held()] = 1;
+      for (int k : world.contents(world.held())) {
+        c.hidden[k] = 1;
+      }
+    }
+    for (const SimObject& o : objects) {
+      if (o.is_static && is_surface_type(o.type) && o.box.axes(1, 1) > 0.99) {
+        c.surfaces.push_back(o.box);
+      }
+      if (o.type == "SinkBasin" || o.type == "Sink" || o.type == "Fridge" ||
+          o.type == "GarbageCan" || o.type == "SideTable" || o.type == "DiningTable") {
+        c.basins.push_back(o.box);
+      }
+      if (is_basin_type(o.type)) {
+        c.water.push_back(&o);
+      }
+    }
+    cuts_.basins = c.basins;
+    return c;
+  }
+
+  // Object `i`'s shape, as drawn (nothing for what is held or sliced).
+  void add_drawn_object(std::vector<Vertex>* vertices, const World& world, int i,
+                        const FrameContext& context) const {
+    const SimObject& o = world.objects()[i];
+    // A shelving unit's box encloses its shelves, which are drawn as slabs of their own;
+    // a sink's or bathtub's, its basin, which is what ALFRED's masks name.
+    if (context.hidden[i] || o.is_sliced || o.type == "Floor" || o.type == "ShelvingUnit" ||
+        ((o.type == "Sink" || o.type == "Bathtub") &&
+         world.find(o.id + "|" + o.type + "Basin") >= 0)) {
+      return;
+    }
+    if (o.type == "Faucet" && !context.water.empty()) {
+      const SimObject* nearest = context.water.front();
+      for (const SimObject* w : context.water) {
+        if ((w->box.center - o.box.center).squaredNorm() <
+            (nearest->box.center - o.box.center).squaredNorm()) {
+          nearest = w;
+        }
+      }
+      SimObject spout = o;
+      spout.box = faucet_spout(o.box, nearest->box.center, nearest->type == "BathtubBasin");
+      add_object_shape(vertices, spout, i + 1, cuts_);
+      return;
+    }
+    // What reaches below the floor (a fridge's box) shows its bottom just above it: an
+    // open fridge's inside is the fridge, not the floor. So does an appliance whose box
+    // reaches into the counter it stands on (a microwave's front would show the slab).
+    if (o.box.axes(1, 1) > 0.99) {
+      double support = floor_y_;
+      if (o.is_static && !is_surface_type(o.type)) {
+        for (const OrientedBox& s : context.surfaces) {
+          const Vec3 local = s.to_local(o.box.center);
+          const double top = s.max_y();
+          if (std::abs(local.x()) <= s.half_extents.x() &&
+              std::abs(local.z()) <= s.half_extents.z() && top > o.box.min_y() &&
+              top < o.box.center.y()) {
+            support = std::max(support, top);
+          }
+        }
+      }
+      if (o.box.min_y() < support + kAboveFloor) {
+        SimObject raised = o;
+        const double top = raised.box.max_y();
+        const double bottom = std::min(support + kAboveFloor, top);
+        raised.box.center.y() = 0.5 * (top + bottom);
+        raised.box.half_extents.y() = 0.5 * (top - bottom);
+        add_object_shape(vertices, raised, i + 1, cuts_);
+        return;
+      }
+    }
+    add_object_shape(vertices, o, i + 1, cuts_);
+  }
+
+  // Objects first, the room's large quads last: hidden room pixels then fail the depth
+  // test before shading. All in one buffer, uploaded now, drawn in one call.
+  void draw_whole_scene(const World& world, const FrameContext& context) {
+    stream_.clear();
+    for (int i = 0; i < static_cast<int>(world.objects().size()); ++i) {
+      add_drawn_object(&stream_, world, i, context);
+    }
+    stream_.insert(stream_.end(), room_.begin(), room_.end());
+    glBindVertexArray(stream_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, stream_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream_.size() * sizeof(Vertex)),
+                 stream_.data(), GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(stream_.size()));
+  }
+
+  // The static objects' shapes and the room, into the static buffer, with each object's
+  // look and the context they were made in.
+  void upload_static(const World& world, const FrameContext& context) {
+    const auto& objects = world.objects();
+    std::vector<Vertex> vertices;
+    uploaded_.assign(objects.size(), UploadedLook());
+    static_ranges_.assign(objects.size(), VertexRange());
+    for (int i = 0; i < static_cast<int>(objects.size()); ++i) {
+      if (objects[i].is_static) {
+        const std::size_t first = vertices.size();
+        add_drawn_object(&vertices, world, i, context);
+        static_ranges_[i] = range_from(vertices, first);
+        uploaded_[i] = UploadedLook(objects[i], context.hidden[i] != 0);
+      }
+    }
+    const std::size_t first = vertices.size();
+    vertices.insert(vertices.end(), room_.begin(), room_.end());
+    room_range_ = range_from(vertices, first);
+    glBindBuffer(GL_ARRAY_BUFFER, static_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+                 vertices.data(), GL_STATIC_DRAW);
+    uploaded_context_ = context.key();
+    static_stale_ = false;
+  }
+
+  // In the order of a whole-scene upload (objects by index, then the room), so equal-depth
+  // ties resolve alike: static objects as uploaded from the static buffer, the others
+  // tessellated into this frame's stream; what lies outside the view is left out.
+  void draw_changes(const World& world, const FrameContext& context,
+                    const std::array<double, 16>& clip) {
+    if (static_stale_ || !same_key(context.key(), uploaded_context_)) {
+      upload_static(world, context);
+    }
+    const auto& objects = world.objects();
+    stream_.clear();
+    DrawList draws;
+    for (int i = 0; i < static_cast<int>(objects.size()); ++i) {
+      if (i < static_cast<int>(uploaded_.size()) &&
+          uploaded_[i].matches(objects[i], context.hidden[i] != 0)) {
+        if (!outside_view(static_ranges_[i], clip)) {
+          draws.add(false, static_ranges_[i]);
+        }
+        continue;
+      }
+      const std::size_t first = stream_.size();
+      add_drawn_object(&stream_, world, i, context);
+      const VertexRange range = range_from(stream_, first);
+      if (outside_view(range, clip)) {
+        stream_.resize(first);
+      } else {
+        draws.add(true, range);
+      }
+    }
+    draws.add(false, room_range_);
+    if (!stream_.empty()) {
+      glBindBuffer(GL_ARRAY_BUFFER, stream_vbo_);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream_.size() * sizeof(Vertex)),
+                   stream_.data(), GL_STREAM_DRAW);
+    }
+    for (const DrawList::Run& run : draws.runs) {
+      glBindVertexArray(run.stream ? stream_vao_ : static_vao_);
+      glMultiDrawArrays(GL_TRIANGLES, run.first.data(), run.count.data(),
+                        static_cast<GLsizei>(run.first.size()));
+    }
+  }
+
+  // Sets the view and projection of the agent's camera; returns their product.
+  std::array<double, 16> set_camera(const AgentState& agent) {
     const Mat3 axes = agent.camera_axes();
     const Vec3 eye = agent.camera_position();
     // View: camera right, up, and backward (OpenGL looks down -z).
@@ -733,13 +975,19 @@ class GlRenderer : public Renderer {
     projection[14] = static_cast<float>(2.0 * kFar * kNear / (kNear - kFar));
     glUniformMatrix4fv(view_location_, 1, GL_FALSE, view);
     glUniformMatrix4fv(projection_location_, 1, GL_FALSE, projection);
+    std::array<double, 16> clip{};
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        for (int k = 0; k < 4; ++k) {
+          clip[c * 4 + r] += static_cast<double>(projection[k * 4 + r]) * view[c * 4 + k];
+        }
+      }
+    }
+    return clip;
+  }
 
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
-                 vertices.data(), GL_STREAM_DRAW);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
-
+  // RGB, instances and depth of the frame just drawn.
+  RenderedFrame read_frame() {
     RenderedFrame frame;
     frame.width = width_;
     frame.height = height_;
@@ -775,7 +1023,28 @@ class GlRenderer : public Renderer {
     return frame;
   }
 
- private:
+  // A vertex array over a new buffer of Vertex.
+  static void make_vertex_array(GLuint* vao, GLuint* vbo) {
+    glGenVertexArrays(1, vao);
+    glBindVertexArray(*vao);
+    glGenBuffers(1, vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, *vbo);
+    // OpenGL takes attribute offsets as pointers.
+    const auto offset = [](std::size_t bytes) {
+      return reinterpret_cast<void*>(bytes);  // NOLINT(performance-no-int-to-ptr)
+    };
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          offset(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          offset(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribIPointer(2, 1, GL_INT, sizeof(Vertex), offset(offsetof(Vertex, instance)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribIPointer(3, 1, GL_INT, sizeof(Vertex), offset(offsetof(Vertex, cls)));
+  }
+
   void setup_pipeline() {
     const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
     const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
@@ -793,24 +1062,8 @@ class GlRenderer : public Renderer {
     view_location_ = glGetUniformLocation(program_, "view");
     projection_location_ = glGetUniformLocation(program_, "projection");
 
-    glGenVertexArrays(1, &vao_);
-    glBindVertexArray(vao_);
-    glGenBuffers(1, &vbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    // OpenGL takes attribute offsets as pointers.
-    const auto offset = [](std::size_t bytes) {
-      return reinterpret_cast<void*>(bytes);  // NOLINT(performance-no-int-to-ptr)
-    };
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          offset(offsetof(Vertex, position)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
-                          offset(offsetof(Vertex, normal)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribIPointer(2, 1, GL_INT, sizeof(Vertex), offset(offsetof(Vertex, instance)));
-    glEnableVertexAttribArray(3);
-    glVertexAttribIPointer(3, 1, GL_INT, sizeof(Vertex), offset(offsetof(Vertex, cls)));
+    make_vertex_array(&stream_vao_, &stream_vbo_);
+    make_vertex_array(&static_vao_, &static_vbo_);
 
     glGenFramebuffers(1, &framebuffer_);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
@@ -845,12 +1098,21 @@ class GlRenderer : public Renderer {
   GLuint program_ = 0;
   GLint view_location_ = -1;
   GLint projection_location_ = -1;
-  GLuint vao_ = 0;
-  GLuint vbo_ = 0;
+  GLuint stream_vao_ = 0;  // over stream_vbo_: each frame's changed objects
+  GLuint stream_vbo_ = 0;
+  GLuint static_vao_ = 0;  // over static_vbo_: the scene's static objects and the room
+  GLuint static_vbo_ = 0;
   GLuint framebuffer_ = 0;
   std::vector<Vertex> room_;
   double floor_y_ = 0.0;
   SlabCuts cuts_;  // what the slabs are cut around (the navigable cells are the scene's)
+  bool whole_scene_ = false;
+  bool static_stale_ = true;                // set_scene since the static buffer's upload
+  std::vector<UploadedLook> uploaded_;      // by object index
+  std::vector<VertexRange> static_ranges_;  // by object index, in static_vbo_
+  VertexRange room_range_;                  // in static_vbo_
+  std::pair<std::vector<OrientedBox>, std::vector<int>> uploaded_context_;
+  std::vector<Vertex> stream_;  // this frame's, kept for its capacity
 };
 
 }  // namespace

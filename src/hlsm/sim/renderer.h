@@ -41,8 +41,14 @@ class Renderer {
 
   // Sets the room's fixed geometry (walls, floor, ceiling) from the scene asset.
   virtual void set_scene(const SceneAsset& asset) = 0;
-  // Renders the world from the agent's camera.
+  // Renders the world from the agent's camera. The scene's static objects are tessellated
+  // and uploaded once, on the first frame after set_scene; each frame re-tessellates only
+  // the objects that move or whose look changed (opened, toggled, sliced, held), and leaves
+  // out those entirely outside the view. The frames are those of a whole-scene upload.
   virtual RenderedFrame render(const World& world) = 0;
+  // With `whole`, every frame tessellates and uploads the whole scene and draws it in one
+  // call (the reference the incremental frames are tested against); off by default.
+  virtual void set_whole_scene_upload(bool whole) = 0;
   // The OpenGL renderer string ("llvmpipe (LLVM 15.0.6, 256 bits)").
   virtual std::string device() const = 0;
 };
