@@ -1,6 +1,8 @@
 // The renderer on a hand-built scene: a box at a known pose lands on the expected pixels
 // and depth, instance ids are exact at its borders, frames are bit-identical, and ALFRED's
-// mask rule picks objects from the instance buffer.
+// mask rule picks objects from the instance buffer. Frames drawn from the static buffer
+// and only what changed equal those of a whole-scene upload, there and along expert
+// replays.
 
 #include "hlsm/sim/renderer.h"
 
@@ -11,7 +13,14 @@
 
 #include <gtest/gtest.h>
 
+#include "hlsm/alfred/dataset.h"
+#include "hlsm/alfred/trajectory_reader.h"
 #include "hlsm/core/error.h"
+#include "hlsm/sim/episode_setup.h"
+#include "hlsm/sim/expert_replay.h"
+#include "hlsm/sim/scene_library.h"
+
+#include "test_support.h"
 
 namespace hlsm {
 namespace {
@@ -406,6 +415,129 @@ TEST_F(RendererTest, ASurfacesLowerLevelsAreDrawn) {
   asset.objects[0].surface_levels = {0.8};
   const RenderedFrame f = render_from_start(asset, 45);
   EXPECT_GT(f.instance_mask(1).count(), top_only + 5000);
+}
+
+// Whether two frames are byte for byte the same; says where they first differ.
+::testing::AssertionResult same_frames(const RenderedFrame& a, const RenderedFrame& b) {
+  if (a.rgb.data != b.rgb.data) {
+    return ::testing::AssertionFailure() << "RGB differs";
+  }
+  for (std::size_t i = 0; i < a.instance.size(); ++i) {
+    if (a.instance[i] != b.instance[i]) {
+      return ::testing::AssertionFailure() << "instance differs at pixel " << i << ": "
+                                           << a.instance[i] << " against " << b.instance[i];
+    }
+  }
+  if (a.depth.size() != b.depth.size() ||
+      std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) != 0) {
+    return ::testing::AssertionFailure() << "depth differs";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// The hand-built scene, incrementally and uploaded whole, as its static objects open, move
+// and toggle, what a counter is cut around moves, and an apple is picked up; from every
+// side, so that objects at the view's edges are left out or kept.
+TEST_F(RendererTest, IncrementalFramesEqualWholeSceneUploads) {
+  SceneAsset asset = test_scene();
+  asset.objects.push_back(box_object("CounterTop|+00.00|+00.90|-00.70", "CounterTop",
+                                     Vec3(0.0, 0.45, -0.7), Vec3(0.6, 0.45, 0.3)));
+  asset.objects.push_back(box_object("SideTable|+00.80|+00.00|+00.00", "SideTable",
+                                     Vec3(0.8, 0.35, 0.0), Vec3(0.2, 0.35, 0.2)));
+  asset.navigable = {{0, 0}};  // the slabs are not cut for the floor around
+  World world(asset);
+  world.set_agent(world_.agent());
+  SimObject apple;
+  apple.id = "Apple|+00.80|+00.75|+00.00";
+  apple.type = "Apple";
+  apple.flags.pickupable = true;
+  apple.box = OrientedBox::axis_aligned(Vec3(0.8, 0.75, 0.0), Vec3(0.04, 0.04, 0.04));
+  const int index = world.add_object(apple);
+  world.set_parent(index, 2);
+  auto whole = Renderer::create();
+  whole->set_whole_scene_upload(true);
+  renderer_->set_scene(asset);
+  whole->set_scene(asset);
+  const auto expect_same_from_every_side = [&](const std::string& what) {
+    AgentState agent = world.agent();
+    for (int rotation = 0; rotation < 360; rotation += 45) {
+      for (int horizon : {-30, 0, 30, 60}) {
+        agent.rotation = rotation;
+        agent.horizon = horizon;
+        world.set_agent(agent);
+        ASSERT_TRUE(same_frames(renderer_->render(world), whole->render(world)))
+            << what << ", rotation " << rotation << ", horizon " << horizon;
+      }
+    }
+  };
+  expect_same_from_every_side("as uploaded");
+  world.mutable_object(0).front = Vec3(0.0, 0.0, -1.0);
+  world.mutable_object(0).is_open = true;
+  expect_same_from_every_side("the safe open");
+  world.mutable_object(0).box.center.x() += 0.3;
+  expect_same_from_every_side("the safe moved");
+  world.mutable_object(0).is_toggled = true;
+  expect_same_from_every_side("the safe toggled");
+  world.mutable_object(2).box.center = Vec3(0.3, 0.35, -0.5);  // under the counter's box
+  expect_same_from_every_side("the side table moved");
+  AgentState facing_the_apple = world.agent();
+  facing_the_apple.rotation = 90;
+  facing_the_apple.horizon = 30;
+  world.set_agent(facing_the_apple);
+  ASSERT_TRUE(world.step(Action::with_object(ActionType::kPickupObject, apple.id)).success);
+  expect_same_from_every_side("the apple held");
+}
+
+// Expert replays on the real data, rendered at every step incrementally and uploaded whole:
+// a microwave opened, closed and toggled, an apple sliced, picked up and put (FloorPlan14);
+// a drawer slid out and back (FloorPlan409); a fridge opened and a faucet toggled
+// (FloorPlan25). Skips without the shared data.
+TEST(RendererReplay, IncrementalFramesEqualWholeSceneUploadsAlongExpertReplays) {
+  HLSM_REQUIRE_SHARED_DATA(shared);
+  std::unique_ptr<Renderer> incremental;
+  std::unique_ptr<Renderer> whole;
+  try {
+    incremental = Renderer::create();
+    whole = Renderer::create();
+  } catch (const Error& e) {
+    GTEST_SKIP() << "no EGL/OpenGL here: " << e.what();
+  }
+  whole->set_whole_scene_upload(true);
+  const std::vector<std::string> tasks = {
+      "pick_heat_then_place_in_recep-AppleSliced-None-CounterTop-14/trial_T20190907_232225_725376",
+      "pick_and_place_simple-SoapBar-None-Drawer-409/trial_T20190909_100455_031300",
+      "pick_clean_then_place_in_recep-Tomato-None-CounterTop-25/trial_T20190909_012550_586494"};
+  const AlfredData data = AlfredData::open(shared / "alfred");
+  std::vector<Trajectory> trajectories;
+  std::vector<std::string> floor_plans;
+  for (const std::string& task : tasks) {
+    trajectories.push_back(load_trajectory(data.trajectory_path("valid_seen", task)));
+    floor_plans.push_back(trajectories.back().scene.floor_plan);
+  }
+  const testing::TempDir cache;
+  build_scene_assets(shared, cache.path(), "renderer-test", floor_plans);
+  const SceneLibrary library = SceneLibrary::from_directory(cache.path(), "renderer-test");
+  std::map<ActionType, int> done;  // successful interactions by type
+  for (const Trajectory& t : trajectories) {
+    const SceneAsset& asset = library.scene(t.scene.floor_plan);
+    incremental->set_scene(asset);
+    whole->set_scene(asset);
+    World world = make_episode_world(asset, t);
+    for (std::size_t i = 0; i <= t.low_actions.size(); ++i) {
+      ASSERT_TRUE(same_frames(incremental->render(world), whole->render(world)))
+          << t.scene.floor_plan << ", after " << i << " expert steps";
+      if (i < t.low_actions.size()) {
+        const Action action = expert_action(t.low_actions[i]);
+        done[action.type] += world.step(action).success ? 1 : 0;
+      }
+    }
+  }
+  for (ActionType type :
+       {ActionType::kOpenObject, ActionType::kCloseObject, ActionType::kPickupObject,
+        ActionType::kPutObject, ActionType::kSliceObject, ActionType::kToggleObjectOn,
+        ActionType::kToggleObjectOff}) {
+    EXPECT_GT(done[type], 0) << action_name(type);
+  }
 }
 
 }  // namespace
