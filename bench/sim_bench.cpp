@@ -1,5 +1,6 @@
 // Speed of the simulator: loading a compiled scene, setting up an episode, one visibility
-// query, replaying a whole expert trajectory, and rendering one frame.
+// query, replaying a whole expert trajectory, rendering one frame, and an episode rendered
+// at every step (incrementally, and with a whole-scene upload every frame).
 // Run: build/bin/hlsm_bench_sim; data from HLSM_SHARED or ../shared, scenes from the cache.
 
 #include <benchmark/benchmark.h>
@@ -71,18 +72,54 @@ void BM_ReplayTrajectory(benchmark::State& state) {
 BENCHMARK(BM_ReplayTrajectory)->Unit(benchmark::kMicrosecond);
 
 // One frame: RGB, depth and instances at 300x300 (llvmpipe threads as the environment
-// sets them: LP_NUM_THREADS=1 for one core).
+// sets them: LP_NUM_THREADS=1 for one core), with the scene's static objects uploaded
+// once (argument 0) or the whole scene tessellated and uploaded every frame (1). Wall time,
+// and the process's CPU time: llvmpipe rasterizes on a thread of its own.
 void BM_Render(benchmark::State& state) {
   const hlsm::Trajectory& t = fixture().trajectories.front();
   const hlsm::SceneAsset& asset = fixture().library.scene(t.scene.floor_plan);
   const hlsm::World world = hlsm::make_episode_world(asset, t);
   auto renderer = hlsm::Renderer::create();
+  renderer->set_whole_scene_upload(state.range(0) != 0);
   renderer->set_scene(asset);
   for (auto _ : state) {
     benchmark::DoNotOptimize(renderer->render(world));
   }
 }
-BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render)
+    ->ArgName("whole_scene")
+    ->Arg(0)
+    ->Arg(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// An episode of the trajectory with a frame rendered at every step, as `hlsm sim bench`
+// does: set-up, the scene set (its static objects uploaded on the first frame), the steps.
+void BM_ReplayRendered(benchmark::State& state) {
+  const hlsm::Trajectory& t = fixture().trajectories.front();
+  const hlsm::SceneAsset& asset = fixture().library.scene(t.scene.floor_plan);
+  auto renderer = hlsm::Renderer::create();
+  renderer->set_whole_scene_upload(state.range(0) != 0);
+  for (auto _ : state) {
+    hlsm::World world = hlsm::make_episode_world(asset, t);
+    renderer->set_scene(asset);
+    benchmark::DoNotOptimize(renderer->render(world));
+    for (const hlsm::LowAction& low : t.low_actions) {
+      world.step(hlsm::expert_action(low));
+      benchmark::DoNotOptimize(renderer->render(world));
+    }
+  }
+  state.counters["steps_per_second"] = benchmark::Counter(
+      static_cast<double>(t.low_actions.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ReplayRendered)
+    ->ArgName("whole_scene")
+    ->Arg(0)
+    ->Arg(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
