@@ -510,28 +510,36 @@ void find_surface_levels(std::vector<StaticObject>* objects, const std::vector<V
   }
 }
 
-void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_positions,
-                   std::vector<WallSegment>* walls) {
-  // Inside = navigable cells, every cell under an object of the room (counters hang over
-  // cabinets, shelves over counters: the walls stand behind all of them) and every cell
-  // near where a movable object starts in one of the scene's trajectories (FloorPlan303's
-  // cloth lies on the floor beyond the last free cell, and a wall hid it); everything that
-  // the outside can reach by a flood fill is outside.
-  std::unordered_set<long long> inside;
+// Grid cells of the room, with their bounding rectangle.
+struct RoomCells {
+  std::unordered_set<long long> cells;
   int min_x = 1 << 30;
   int min_z = 1 << 30;
   int max_x = -(1 << 30);
   int max_z = -(1 << 30);
-  auto mark = [&](int x, int z) {
-    inside.insert(cell_key(x, z));
+
+  void mark(int x, int z) {
+    cells.insert(cell_key(x, z));
     min_x = std::min(min_x, x);
     max_x = std::max(max_x, x);
     min_z = std::min(min_z, z);
     max_z = std::max(max_z, z);
-  };
-  for (const auto& c : asset.navigable) {
-    mark(c[0], c[1]);
   }
+};
+
+// Inside: navigable cells, every cell within kFootprintReach of an object's footprint
+// (counters hang over cabinets, shelves over counters: the walls stand behind all of them,
+// and a fridge may stand beyond the last free cell) and every cell near where a movable
+// object starts in one of train's trajectories of the scene.
+RoomCells room_cells(const SceneAsset& asset, const std::vector<Vec3>& movable_positions) {
+  RoomCells room;
+  for (const auto& c : asset.navigable) {
+    room.mark(c[0], c[1]);
+  }
+  const auto near = [](const Vec3& a, const Vec3& b) {
+    return std::fabs(a.x() - b.x()) <= kGrid / 2 + kFootprintReach &&
+           std::fabs(a.z() - b.z()) <= kGrid / 2 + kFootprintReach;
+  };
   for (const StaticObject& o : asset.objects) {
     const auto b = o.box.bounds();
     if (o.object_type == "Floor") {
@@ -539,41 +547,33 @@ void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_pos
     }
     for (int x = to_cell(b[0].x()) - 1; x <= to_cell(b[1].x()) + 1; ++x) {
       for (int z = to_cell(b[0].z()) - 1; z <= to_cell(b[1].z()) + 1; ++z) {
-        // A cell is the room's if the object's footprint comes within kFootprintReach of
-        // it: the strip between the last free cell and a fridge's front is not outside
-        // (FloorPlan15's fridge stands 0.29 m beyond the cell in front of it).
         const Vec3 centre(x * kGrid, o.box.center.y(), z * kGrid);
-        const Vec3 near = o.box.closest_point(centre);
-        if (std::fabs(near.x() - centre.x()) <= kGrid / 2 + kFootprintReach &&
-            std::fabs(near.z() - centre.z()) <= kGrid / 2 + kFootprintReach) {
-          mark(x, z);
+        if (near(o.box.closest_point(centre), centre)) {
+          room.mark(x, z);
         }
       }
     }
   }
+  const int reach = static_cast<int>(std::ceil((kGrid / 2 + kFootprintReach) / kGrid));
   for (const Vec3& p : movable_positions) {
-    const int reach = static_cast<int>(std::ceil((kGrid / 2 + kFootprintReach) / kGrid));
     for (int x = to_cell(p.x()) - reach; x <= to_cell(p.x()) + reach; ++x) {
       for (int z = to_cell(p.z()) - reach; z <= to_cell(p.z()) + reach; ++z) {
-        if (std::fabs(x * kGrid - p.x()) <= kGrid / 2 + kFootprintReach &&
-            std::fabs(z * kGrid - p.z()) <= kGrid / 2 + kFootprintReach) {
-          mark(x, z);
+        if (near(p, Vec3(x * kGrid, p.y(), z * kGrid))) {
+          room.mark(x, z);
         }
       }
     }
   }
-  if (inside.empty()) {
-    return;
-  }
-  // Flood fill the outside from the border of the enlarged bounding rectangle.
-  --min_x;
-  --min_z;
-  ++max_x;
-  ++max_z;
+  return room;
+}
+
+// The cells of the room's bounding rectangle, grown by one, that a flood fill from its
+// corner reaches without entering the room.
+std::unordered_set<long long> outside_cells(const RoomCells& room) {
   std::unordered_set<long long> outside;
   std::queue<std::array<int, 2>> frontier;
-  frontier.push({min_x, min_z});
-  outside.insert(cell_key(min_x, min_z));
+  frontier.push({room.min_x - 1, room.min_z - 1});
+  outside.insert(cell_key(room.min_x - 1, room.min_z - 1));
   while (!frontier.empty()) {
     const auto [x, z] = frontier.front();
     frontier.pop();
@@ -582,25 +582,36 @@ void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_pos
     for (int k = 0; k < 4; ++k) {
       const int nx = x + dx[k];
       const int nz = z + dz[k];
-      if (nx < min_x || nx > max_x || nz < min_z || nz > max_z) {
+      if (nx < room.min_x - 1 || nx > room.max_x + 1 || nz < room.min_z - 1 ||
+          nz > room.max_z + 1) {
         continue;
       }
       const long long key = cell_key(nx, nz);
-      if (inside.count(key) > 0 || outside.count(key) > 0) {
+      if (room.cells.count(key) > 0 || outside.count(key) > 0) {
         continue;
       }
       outside.insert(key);
       frontier.push({nx, nz});
     }
   }
+  return outside;
+}
+
+void compute_walls(const SceneAsset& asset, const std::vector<Vec3>& movable_positions,
+                   std::vector<WallSegment>* walls) {
+  const RoomCells room = room_cells(asset, movable_positions);
+  if (room.cells.empty()) {
+    return;
+  }
+  const std::unordered_set<long long> outside = outside_cells(room);
   // A wall runs along each edge between a room cell and an outside cell, set back by
   // kWallSetback: the agent's body keeps its centre about 0.2 m from real walls, and what
   // leans against them (a bat, a mop) stands in that strip. Segments are lengthened by the
   // same amount so that corners stay closed.
   const double h = kGrid / 2.0;
   const double m = kWallSetback;
-  for (int x = min_x; x <= max_x; ++x) {
-    for (int z = min_z; z <= max_z; ++z) {
+  for (int x = room.min_x - 1; x <= room.max_x + 1; ++x) {
+    for (int z = room.min_z - 1; z <= room.max_z + 1; ++z) {
       if (outside.count(cell_key(x, z)) > 0) {
         continue;
       }

@@ -112,6 +112,56 @@ std::string scene_input_stamp(const fs::path& shared_dir) {
   return text;
 }
 
+namespace {
+
+// The movable shapes, calibrated in turn against train's recorded bboxes: the types'
+// quarter turns and moves, then per scene the models turned from the type's, the types
+// that float over what they start on, the basins' rims (before the drop points, which are
+// kept in the basins' frames), the slices' rows and per scene their turns.
+ShapeCalibration calibrate_shapes(const std::vector<const Trajectory*>& train,
+                                  const std::map<std::string, const SceneAsset*>& by_name,
+                                  std::vector<SceneAsset>* assets) {
+  ShapeCalibration calibration = calibrate_movable_shapes(by_name, train);
+  for (SceneAsset& asset : *assets) {
+    turn_movables(&asset, calibration.turns());
+    move_movables(&asset, calibration.moves());
+  }
+  const auto scene_turns = calibrate_scene_turns(by_name, train, &calibration.scene_turns);
+  for (SceneAsset& asset : *assets) {
+    if (const auto t = scene_turns.find(asset.floor_plan); t != scene_turns.end()) {
+      turn_movables(&asset, t->second);
+    }
+  }
+  const auto floating = calibrate_floating_types(by_name, train, &calibration.floating_types);
+  for (SceneAsset& asset : *assets) {
+    settle_movables(&asset, floating);
+  }
+  calibration.basin_rims = calibrate_basin_rims(by_name, train);
+  for (SceneAsset& asset : *assets) {
+    for (StaticObject& o : asset.objects) {
+      if (const auto r = calibration.basin_rims.find(o.object_type);
+          r != calibration.basin_rims.end() && r->second.lowered > 0.0) {
+        o.box = lowered_top(o.box, r->second.lowered);
+      }
+    }
+  }
+  const auto slices = calibrate_slice_rows(by_name, train);
+  for (SceneAsset& asset : *assets) {
+    lay_slice_rows(&asset, slices);
+  }
+  calibration.slice_rows = slice_fits_json(slices);
+  const auto slice_turns =
+      calibrate_scene_slice_turns(by_name, train, slices, &calibration.scene_slice_turns);
+  for (SceneAsset& asset : *assets) {
+    if (const auto t = slice_turns.find(asset.floor_plan); t != slice_turns.end()) {
+      turn_slice_rows(&asset, t->second);
+    }
+  }
+  return calibration;
+}
+
+}  // namespace
+
 std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs::path& out_dir,
                                             const std::string& stamp,
                                             const std::vector<std::string>& only,
@@ -120,9 +170,11 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
   // The data rule: train's annotations alone shape the scenes; no other split is read.
   const std::vector<Trajectory> train = data.load_split("train");
   std::unordered_map<std::string, std::vector<const Trajectory*>> by_plan;
+  std::vector<const Trajectory*> calibration_set;
   std::set<std::string> movable_types;
   for (const Trajectory& t : train) {
     by_plan[t.scene.floor_plan].push_back(&t);
+    calibration_set.push_back(&t);
     for (const ObjectPose& p : t.scene.object_poses) {
       movable_types.insert(p.object_type());
     }
@@ -149,63 +201,14 @@ std::vector<std::string> build_scene_assets(const fs::path& shared_dir, const fs
       progress(++done, plans.size() + 1);
     }
   }
-  // Movable shapes turned to match train's recorded bboxes.
   std::map<std::string, const SceneAsset*> by_name;
   for (const SceneAsset& a : assets) {
     by_name[a.floor_plan] = &a;
   }
-  std::vector<const Trajectory*> calibration_set;
-  for (const Trajectory& t : train) {
-    calibration_set.push_back(&t);
-  }
-  ShapeCalibration calibration = calibrate_movable_shapes(by_name, calibration_set);
-  for (SceneAsset& asset : assets) {
-    turn_movables(&asset, calibration.turns());
-    move_movables(&asset, calibration.moves());
-  }
-  // Then per scene, where its models lie turned from the type's.
-  const auto scene_turns =
-      calibrate_scene_turns(by_name, calibration_set, &calibration.scene_turns);
-  for (SceneAsset& asset : assets) {
-    if (const auto t = scene_turns.find(asset.floor_plan); t != scene_turns.end()) {
-      turn_movables(&asset, t->second);
-    }
-  }
-  // Types whose boxes float over what they start on come down onto it.
-  const auto floating =
-      calibrate_floating_types(by_name, calibration_set, &calibration.floating_types);
-  for (SceneAsset& asset : assets) {
-    settle_movables(&asset, floating);
-  }
-  // Basins' walls as low as the recorded bboxes show them (before the drop points, which
-  // are kept in the basins' frames).
-  calibration.basin_rims = calibrate_basin_rims(by_name, calibration_set);
-  for (SceneAsset& asset : assets) {
-    for (StaticObject& o : asset.objects) {
-      if (const auto r = calibration.basin_rims.find(o.object_type);
-          r != calibration.basin_rims.end() && r->second.lowered > 0.0) {
-        o.box = lowered_top(o.box, r->second.lowered);
-      }
-    }
-  }
-  const auto slices = calibrate_slice_rows(by_name, calibration_set);
-  for (SceneAsset& asset : assets) {
-    lay_slice_rows(&asset, slices);
-  }
-  calibration.slice_rows = slice_fits_json(slices);
-  // Then per scene, where its model is cut along another axis.
-  const auto slice_turns =
-      calibrate_scene_slice_turns(by_name, calibration_set, slices, &calibration.scene_slice_turns);
-  for (SceneAsset& asset : assets) {
-    if (const auto t = slice_turns.find(asset.floor_plan); t != slice_turns.end()) {
-      turn_slice_rows(&asset, t->second);
-    }
-  }
+  ShapeCalibration calibration = calibrate_shapes(calibration_set, by_name, &assets);
   // Twice: the samples are located on the plane of the height the placement puts the
-  // object at (a slice in a fridge), and the first pass places by the rule, without the
-  // drop points the replay then uses (FloorPlan18's fridge: the shelf under the agent's
-  // height, where the slices' rays never come down to; with the first pass's points, the
-  // top shelf they were put on).
+  // object at, and the first pass places by the rule, without the drop points the replay
+  // then uses.
   for (int pass = 0; pass < kDropPointPasses; ++pass) {
     set_drop_points(&assets, calibrate_drop_points(by_name, calibration_set));
   }
