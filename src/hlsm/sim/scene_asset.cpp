@@ -264,6 +264,123 @@ std::string scene_asset_to_json(const SceneAsset& asset) {
   return out.dump(1);
 }
 
+namespace {
+
+// The navigable grid cells, each an [x, z] pair of integers.
+std::vector<std::array<int, 2>> read_navigable(const Reader& r, const json& root) {
+  std::vector<std::array<int, 2>> out;
+  const json& cells = r.array(root, "navigable", "");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const json& c = cells[i];
+    if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer()) {
+      r.fail("navigable[" + std::to_string(i) + "]", "expected [x, z] grid cell");
+    }
+    out.push_back({c[0].get<int>(), c[1].get<int>()});
+  }
+  return out;
+}
+
+// The wall segments, each [x0, z0, x1, z1].
+std::vector<WallSegment> read_walls(const Reader& r, const json& root) {
+  std::vector<WallSegment> out;
+  const json& walls = r.array(root, "walls", "");
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const json& w = walls[i];
+    if (!w.is_array() || w.size() != 4 ||
+        !std::all_of(w.begin(), w.end(), [](const json& v) { return v.is_number(); })) {
+      r.fail("walls[" + std::to_string(i) + "]", "expected [x0, z0, x1, z1] numbers");
+    }
+    out.push_back({w[0].get<double>(), w[1].get<double>(), w[2].get<double>(), w[3].get<double>()});
+  }
+  return out;
+}
+
+// An object's "match" field: one of kMatchNames.
+IdMatch read_match(const Reader& r, const json& j, const std::string& p) {
+  const std::string match = r.string(j, "match", p);
+  for (std::size_t m = 0; m < kMatchNames.size(); ++m) {
+    if (kMatchNames[m] == match) {
+      return static_cast<IdMatch>(m);
+    }
+  }
+  r.fail(p + ".match", "unknown match '" + match + "'");
+}
+
+// A surface's calibrated drop points, by agent pose and object type (see SurfaceDrop).
+std::vector<SurfaceDrop> read_surface_drops(const Reader& r, const json& j, const std::string& p) {
+  std::vector<SurfaceDrop> out;
+  const json& drops = r.array(j, "surface_drops", p);
+  for (std::size_t k = 0; k < drops.size(); ++k) {
+    const std::string q = p + ".surface_drops[" + std::to_string(k) + "]";
+    SurfaceDrop d;
+    d.x = r.number(drops[k], "x", q);
+    d.z = r.number(drops[k], "z", q);
+    d.rotation = r.integer(drops[k], "rotation", q);
+    d.horizon = r.integer(drops[k], "horizon", q);
+    d.object_type = r.string(drops[k], "object_type", q);
+    d.point = r.vec3(drops[k], "point", q);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+// The world heights of the lower surfaces a receptacle's box takes in (a desk's hutch).
+std::vector<double> read_surface_levels(const Reader& r, const json& j, const std::string& p) {
+  std::vector<double> out;
+  const json& levels = r.array(j, "surface_levels", p);
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (!levels[k].is_number()) {
+      r.fail(p + ".surface_levels[" + std::to_string(k) + "]", "expected a number");
+    }
+    out.push_back(levels[k].get<double>());
+  }
+  return out;
+}
+
+// One of "objects" (at path `p`), its fields read in the order scene_asset_to_json writes
+// them (a bad field throws a DataError naming its path).
+StaticObject read_static_object(const Reader& r, const json& j, const std::string& p) {
+  StaticObject o;
+  o.object_id = r.string(j, "object_id", p);
+  o.object_type = r.string(j, "object_type", p);
+  o.source_id = r.string(j, "source_id", p);
+  o.match = read_match(r, j, p);
+  o.box = r.box(j, "box", p);
+  o.flags = r.flags(j, p);
+  o.is_open = r.boolean(j, "is_open", p);
+  o.is_toggled = r.boolean(j, "is_toggled", p);
+  o.front = r.vec3(j, "front", p);
+  o.hinge = r.vec3(j, "hinge", p);
+  if (const auto d = j.find("drop_point"); d != j.end() && !d->is_null()) {
+    o.drop_point = r.vec3(j, "drop_point", p);
+  }
+  o.drop_points_by_type = r.typed_points(j, "drop_points_by_type", p);
+  o.surface_drops = read_surface_drops(r, j, p);
+  o.surface_levels = read_surface_levels(r, j, p);
+  return o;
+}
+
+// One of "movables" (at path `p`).
+MovableReference read_movable(const Reader& r, const json& j, const std::string& p) {
+  MovableReference m;
+  m.object_type = r.string(j, "object_type", p);
+  m.position = r.vec3(j, "position", p);
+  m.half_extents = r.vec3(j, "half_extents", p);
+  m.pivot_to_center = r.vec3(j, "pivot_to_center", p);
+  m.local_axes = r.mat3(j, "local_axes", p);
+  m.flags = r.flags(j, p);
+  m.is_open = r.boolean(j, "is_open", p);
+  m.is_toggled = r.boolean(j, "is_toggled", p);
+  if (const auto row = j.find("slice_row"); row != j.end() && !row->is_null()) {
+    const std::string at = p + ".slice_row";
+    m.slice_row = SliceRow{r.vec3(*row, "first", at), r.vec3(*row, "step", at)};
+  }
+  m.settles = r.boolean(j, "settles", p);
+  return m;
+}
+
+}  // namespace
+
 SceneAsset scene_asset_from_json(const std::string& text, const std::string& name) {
   json root;
   try {
@@ -285,93 +402,16 @@ SceneAsset scene_asset_from_json(const std::string& text, const std::string& nam
   asset.input_stamp = r.string(root, "input_stamp", "");
   asset.floor_y = r.number(root, "floor_y", "");
   asset.ceiling_y = r.number(root, "ceiling_y", "");
-  const json& cells = r.array(root, "navigable", "");
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const json& c = cells[i];
-    if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer()) {
-      r.fail("navigable[" + std::to_string(i) + "]", "expected [x, z] grid cell");
-    }
-    asset.navigable.push_back({c[0].get<int>(), c[1].get<int>()});
-  }
-  const json& walls = r.array(root, "walls", "");
-  for (std::size_t i = 0; i < walls.size(); ++i) {
-    const json& w = walls[i];
-    if (!w.is_array() || w.size() != 4 ||
-        !std::all_of(w.begin(), w.end(), [](const json& v) { return v.is_number(); })) {
-      r.fail("walls[" + std::to_string(i) + "]", "expected [x0, z0, x1, z1] numbers");
-    }
-    asset.walls.push_back(
-        {w[0].get<double>(), w[1].get<double>(), w[2].get<double>(), w[3].get<double>()});
-  }
+  asset.navigable = read_navigable(r, root);
+  asset.walls = read_walls(r, root);
   const json& objects = r.array(root, "objects", "");
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    const std::string p = "objects[" + std::to_string(i) + "]";
-    const json& j = objects[i];
-    StaticObject o;
-    o.object_id = r.string(j, "object_id", p);
-    o.object_type = r.string(j, "object_type", p);
-    o.source_id = r.string(j, "source_id", p);
-    const std::string match = r.string(j, "match", p);
-    bool known = false;
-    for (std::size_t m = 0; m < kMatchNames.size(); ++m) {
-      if (kMatchNames[m] == match) {
-        o.match = static_cast<IdMatch>(m);
-        known = true;
-      }
-    }
-    if (!known) {
-      r.fail(p + ".match", "unknown match '" + match + "'");
-    }
-    o.box = r.box(j, "box", p);
-    o.flags = r.flags(j, p);
-    o.is_open = r.boolean(j, "is_open", p);
-    o.is_toggled = r.boolean(j, "is_toggled", p);
-    o.front = r.vec3(j, "front", p);
-    o.hinge = r.vec3(j, "hinge", p);
-    if (const auto d = j.find("drop_point"); d != j.end() && !d->is_null()) {
-      o.drop_point = r.vec3(j, "drop_point", p);
-    }
-    o.drop_points_by_type = r.typed_points(j, "drop_points_by_type", p);
-    const json& drops = r.array(j, "surface_drops", p);
-    for (std::size_t k = 0; k < drops.size(); ++k) {
-      const std::string q = p + ".surface_drops[" + std::to_string(k) + "]";
-      SurfaceDrop d;
-      d.x = r.number(drops[k], "x", q);
-      d.z = r.number(drops[k], "z", q);
-      d.rotation = r.integer(drops[k], "rotation", q);
-      d.horizon = r.integer(drops[k], "horizon", q);
-      d.object_type = r.string(drops[k], "object_type", q);
-      d.point = r.vec3(drops[k], "point", q);
-      o.surface_drops.push_back(std::move(d));
-    }
-    const json& levels = r.array(j, "surface_levels", p);
-    for (std::size_t k = 0; k < levels.size(); ++k) {
-      if (!levels[k].is_number()) {
-        r.fail(p + ".surface_levels[" + std::to_string(k) + "]", "expected a number");
-      }
-      o.surface_levels.push_back(levels[k].get<double>());
-    }
-    asset.objects.push_back(std::move(o));
+    asset.objects.push_back(
+        read_static_object(r, objects[i], "objects[" + std::to_string(i) + "]"));
   }
   const json& movables = r.array(root, "movables", "");
   for (std::size_t i = 0; i < movables.size(); ++i) {
-    const std::string p = "movables[" + std::to_string(i) + "]";
-    const json& j = movables[i];
-    MovableReference m;
-    m.object_type = r.string(j, "object_type", p);
-    m.position = r.vec3(j, "position", p);
-    m.half_extents = r.vec3(j, "half_extents", p);
-    m.pivot_to_center = r.vec3(j, "pivot_to_center", p);
-    m.local_axes = r.mat3(j, "local_axes", p);
-    m.flags = r.flags(j, p);
-    m.is_open = r.boolean(j, "is_open", p);
-    m.is_toggled = r.boolean(j, "is_toggled", p);
-    if (const auto row = j.find("slice_row"); row != j.end() && !row->is_null()) {
-      const std::string at = p + ".slice_row";
-      m.slice_row = SliceRow{r.vec3(*row, "first", at), r.vec3(*row, "step", at)};
-    }
-    m.settles = r.boolean(j, "settles", p);
-    asset.movables.push_back(std::move(m));
+    asset.movables.push_back(read_movable(r, movables[i], "movables[" + std::to_string(i) + "]"));
   }
   return asset;
 }

@@ -506,6 +506,115 @@ std::optional<Vec3> drop_point(const SimObject& receptacle, const std::string& t
                                                        : receptacle.drop_point;
 }
 
+// The vertical range a placed object's centre may take, in the receptacle's frame.
+struct VerticalRange {
+  double low = 0.0;
+  double high = 0.0;
+};
+
+// Where `mode` first puts an object (half extents `half` along the receptacle's axes) on or
+// in `receptacle`: sets `local`'s height (inside or in a basin, centres it too) and returns
+// the vertical range its centre may take there.
+VerticalRange rest_by_mode(const SimObject& receptacle, Placement mode, const Vec3& half,
+                           const Vec3& agent_local, double agent_y, Vec3* local) {
+  const OrientedBox& r = receptacle.box;
+  VerticalRange range;
+  switch (mode) {
+    case Placement::kOn: {
+      // On its top or, where its box takes in lower surfaces (a desk's hutch), on the one
+      // nearest the agent's height, where an arm puts things.
+      double top = r.half_extents.y();
+      for (double level : receptacle.surface_levels) {
+        const double y = level - r.center.y();
+        if (std::abs(level - agent_y) < std::abs(top + r.center.y() - agent_y)) {
+          top = y;
+        }
+      }
+      range.low = range.high = local->y() = top + half.y();
+      break;
+    }
+    case Placement::kBowl:
+      // What is put in a basin (a sink, a bowl, a pot) comes to rest at its bottom, in the
+      // middle, not against the rim nearest the agent where the rim would hide it.
+      local->x() = 0.0;
+      local->z() = 0.0;
+      range.low = range.high = local->y() = -r.half_extents.y() + half.y();
+      break;
+    case Placement::kIn: {
+      // Inside containers ALFRED's recorded frames show objects in the middle (the median
+      // over train's bboxes is within 1 cm of the box centre, horizontally), on the floor a
+      // Microwave's box sets 0.10 m above its bottom, in a fridge on a shelf about
+      // kShelfBelowAgent under the agent's height, and elsewhere (a garbage can, a drawer,
+      // a cabinet) at the bottom, which has no shelves.
+      local->x() = 0.0;
+      local->z() = 0.0;
+      const bool microwave = receptacle.type == "Microwave";
+      const bool fridge = receptacle.type == "Fridge";
+      range.low = -r.half_extents.y() + (microwave ? kMicrowaveFloor : 0.0) + half.y();
+      range.high = std::max(range.low, r.half_extents.y() - half.y());
+      local->y() =
+          fridge ? std::clamp(agent_local.y() - kShelfBelowAgent + half.y(), range.low, range.high)
+                 : range.low;
+      break;
+    }
+  }
+  return range;
+}
+
+// Moves `local` (in `into`'s frame) to where the recorded bboxes (in seen scenes) show
+// objects of `object`'s type come to rest: on a surface when put from where the agent
+// stands (only the horizontal position counts), else at the receptacle's drop point; leaves
+// it where the receptacle has no such point.
+void toward_drop_point(const SimObject& into, const SimObject& object, Placement mode,
+                       const AgentState& agent, const Vec3& half, const Vec3& room,
+                       const VerticalRange& range, Vec3* local) {
+  const OrientedBox& r = into.box;
+  const std::string& type = object.type;
+  const std::optional<Vec3> drop =
+      mode == Placement::kOn ? surface_drop_point(into, type, agent) : drop_point(into, type);
+  if (!drop) {
+    return;
+  }
+  // A surface's point is where the object's edge nearest the agent lands (SurfaceDrop).
+  const Vec3 facing = agent.forward();
+  const Vec3 centre =
+      mode == Placement::kOn
+          ? Vec3(*drop + r.axes.transpose() * facing * object.box.half_extent_along(facing))
+          : *drop;
+  for (int k : {0, 2}) {
+    (*local)[k] = std::clamp(centre[k], -room[k], room[k]);
+  }
+  if (mode == Placement::kIn) {
+    local->y() = std::clamp(drop->y() + half.y(), range.low, range.high);
+  }
+}
+
+// The point of the receptacle's room (horizontally within `room` of its middle, vertically
+// in `range`, on a 13^3 grid) nearest `preferred` that the agent's camera sees: AI2-THOR
+// only uses spawn points in view. `preferred` where none is.
+Vec3 nearest_in_view(const World& world, const OrientedBox& r, const Vec3& preferred,
+                     const Vec3& room, const VerticalRange& range) {
+  const double low = range.low;
+  const double high = range.high;
+  Vec3 local = preferred;
+  double best = 1e30;
+  constexpr int kSteps = 12;
+  for (int i = 0; i <= kSteps; ++i) {
+    for (int j = 0; j <= kSteps; ++j) {
+      for (int k = 0; k <= kSteps; ++k) {
+        const Vec3 f(2.0 * i / kSteps - 1.0, static_cast<double>(j) / kSteps,
+                     2.0 * k / kSteps - 1.0);
+        const Vec3 c(f.x() * room.x(), low + f.y() * (high - low), f.z() * room.z());
+        const double d = (c - preferred).squaredNorm();
+        if (d < best && world.in_camera_view(r.to_world(c))) {
+          best = d;
+          local = c;
+        }
+      }
+    }
+  }
+  return local;
+}
 }  // namespace
 
 bool places_inside(std::string_view receptacle_type) {
@@ -513,14 +622,15 @@ bool places_inside(std::string_view receptacle_type) {
 }
 
 std::optional<Vec3> World::placement(int object, int receptacle) const {
-  const OrientedBox& r = objects_[receptacle].box;
+  const SimObject& into = objects_[receptacle];
+  const OrientedBox& r = into.box;
   const OrientedBox& o = objects_[object].box;
   // The object's extent along the receptacle's axes.
   const Vec3 half = o.extent_along(r.axes);
-  const Placement mode = placement_of(objects_[receptacle].type);
+  const Placement mode = placement_of(into.type);
   // Object-specific receptacles (StoveBurner, CoffeeMachine, Toaster) snap what they accept
   // to their attach point: no fit test, centred on top.
-  if (is_specific_receptacle(objects_[receptacle].type)) {
+  if (is_specific_receptacle(into.type)) {
     return r.to_world(Vec3(0.0, r.half_extents.y() + half.y(), 0.0));
   }
   // Fit, leniently: boxes over-approximate shapes and AI2-THOR tries rotations and tilts
@@ -537,88 +647,12 @@ std::optional<Vec3> World::placement(int object, int receptacle) const {
   for (int k : {0, 2}) {
     local[k] = std::clamp(agent_local[k], -room[k], room[k]);
   }
-  // The vertical range the object's centre may take.
-  double low = 0.0;
-  double high = 0.0;
-  switch (mode) {
-    case Placement::kOn: {
-      // On its top or, where its box takes in lower surfaces (a desk's hutch), on the one
-      // nearest the agent's height, where an arm puts things.
-      double top = r.half_extents.y();
-      for (double level : objects_[receptacle].surface_levels) {
-        const double y = level - r.center.y();
-        if (std::abs(level - agent_.y) < std::abs(top + r.center.y() - agent_.y)) {
-          top = y;
-        }
-      }
-      low = high = local.y() = top + half.y();
-      break;
-    }
-    case Placement::kBowl:
-      // What is put in a basin (a sink, a bowl, a pot) comes to rest at its bottom, in the
-      // middle, not against the rim nearest the agent where the rim would hide it.
-      local.x() = 0.0;
-      local.z() = 0.0;
-      low = high = local.y() = -r.half_extents.y() + half.y();
-      break;
-    case Placement::kIn: {
-      // Inside containers ALFRED's recorded frames show objects in the middle (the median
-      // over train's bboxes is within 1 cm of the box centre, horizontally), on the floor a
-      // Microwave's box sets 0.10 m above its bottom, in a fridge on a shelf about
-      // kShelfBelowAgent under the agent's height, and elsewhere (a garbage can, a drawer,
-      // a cabinet) at the bottom, which has no shelves.
-      local.x() = 0.0;
-      local.z() = 0.0;
-      const bool microwave = objects_[receptacle].type == "Microwave";
-      const bool fridge = objects_[receptacle].type == "Fridge";
-      low = -r.half_extents.y() + (microwave ? kMicrowaveFloor : 0.0) + half.y();
-      high = std::max(low, r.half_extents.y() - half.y());
-      local.y() =
-          fridge ? std::clamp(agent_local.y() - kShelfBelowAgent + half.y(), low, high) : low;
-      break;
-    }
-  }
-  // Where the recorded bboxes (in seen scenes) show objects of this type come to rest: on a
-  // surface when put from where the agent stands (only the horizontal position counts),
-  // else at this receptacle's drop point.
-  const SimObject& into = objects_[receptacle];
-  const std::string& type = objects_[object].type;
-  const std::optional<Vec3> drop =
-      mode == Placement::kOn ? surface_drop_point(into, type, agent_) : drop_point(into, type);
-  if (drop) {
-    // A surface's point is where the object's edge nearest the agent lands (SurfaceDrop).
-    const Vec3 facing = agent_.forward();
-    const Vec3 centre =
-        mode == Placement::kOn
-            ? Vec3(*drop + r.axes.transpose() * facing * o.half_extent_along(facing))
-            : *drop;
-    for (int k : {0, 2}) {
-      local[k] = std::clamp(centre[k], -room[k], room[k]);
-    }
-    if (mode == Placement::kIn) {
-      local.y() = std::clamp(drop->y() + half.y(), low, high);
-    }
-  }
-  // AI2-THOR only uses spawn points its camera sees: where the preferred point is out of
-  // view (the agent looks up at a fridge's top shelf), the nearest point in view.
+  const VerticalRange range = rest_by_mode(into, mode, half, agent_local, agent_.y, &local);
+  toward_drop_point(into, objects_[object], mode, agent_, half, room, range, &local);
+  // Where the preferred point is out of view (the agent looks up at a fridge's top shelf),
+  // the nearest point in view.
   if (!in_camera_view(r.to_world(local))) {
-    const Vec3 preferred = local;
-    double best = 1e30;
-    constexpr int kSteps = 12;
-    for (int i = 0; i <= kSteps; ++i) {
-      for (int j = 0; j <= kSteps; ++j) {
-        for (int k = 0; k <= kSteps; ++k) {
-          const Vec3 f(2.0 * i / kSteps - 1.0, static_cast<double>(j) / kSteps,
-                       2.0 * k / kSteps - 1.0);
-          const Vec3 c(f.x() * room.x(), low + f.y() * (high - low), f.z() * room.z());
-          const double d = (c - preferred).squaredNorm();
-          if (d < best && in_camera_view(r.to_world(c))) {
-            best = d;
-            local = c;
-          }
-        }
-      }
-    }
+    local = nearest_in_view(*this, r, local, room, range);
   }
   // AI2-THOR skips a spawn point where the object would hit what already lies there.
   if (mode == Placement::kIn || mode == Placement::kBowl) {
