@@ -519,9 +519,13 @@ void measure_bbox_fidelity(const std::map<std::string, const SceneAsset*>& asset
   }
 }
 
-ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const SceneAsset*>& assets,
-                                          const std::vector<const Trajectory*>& trajectories) {
-  ShapeCalibration calibration;
+namespace {
+
+// Per type, the mean bbox IoU of the scenes' movables turned by 0 to 3 quarter turns about
+// their up axis, into `calibration`'s fits (their samples and mean_iou).
+void measure_quarter_turns(const std::map<std::string, const SceneAsset*>& assets,
+                           const std::vector<const Trajectory*>& trajectories,
+                           ShapeCalibration* calibration) {
   for (int k = 0; k < 4; ++k) {
     const SceneCopies turned = changed_copies(assets, [&](SceneAsset* a) {
       std::map<std::string, int> all;
@@ -532,21 +536,32 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
     });
     for (const auto& [type, ious] : bbox_samples(turned.view, trajectories).untouched) {
       const BboxFit m = mean_of(ious);
-      ShapeFit& fit = calibration.by_type[type];
+      ShapeFit& fit = calibration->by_type[type];
       fit.samples = m.samples;
       fit.mean_iou[k] = m.mean_iou;
     }
   }
+}
+
+// The object types of the scenes' movables.
+std::set<std::string> movable_types_of(const std::map<std::string, const SceneAsset*>& assets) {
   std::set<std::string> movable_types;
   for (const auto& [plan, asset] : assets) {
     for (const MovableReference& m : asset->movables) {
       movable_types.insert(m.object_type);
     }
   }
-  for (auto it = calibration.by_type.begin(); it != calibration.by_type.end();) {
-    it = movable_types.count(it->first) > 0 ? std::next(it) : calibration.by_type.erase(it);
+  return movable_types;
+}
+
+// Keeps the fits of movable types only and turns each type by its best quarter turn, where
+// enough samples show it gains kMinIouGain over none.
+void choose_quarter_turns(const std::set<std::string>& movable_types,
+                          ShapeCalibration* calibration) {
+  for (auto it = calibration->by_type.begin(); it != calibration->by_type.end();) {
+    it = movable_types.count(it->first) > 0 ? std::next(it) : calibration->by_type.erase(it);
   }
-  for (auto& [type, fit] : calibration.by_type) {
+  for (auto& [type, fit] : calibration->by_type) {
     const int best = static_cast<int>(std::max_element(fit.mean_iou.begin(), fit.mean_iou.end()) -
                                       fit.mean_iou.begin());
     if (fit.samples >= kMinCalibrationSamples &&
@@ -554,71 +569,95 @@ ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const Scen
       fit.quarter_turns = best;
     }
   }
+}
+
+// The mean bbox IoU over `samples` of the shape `drawn` in each sample's box moved by
+// `reach` and `lift`, slimmed by `girth` and made lower by `stature` (see fit_box_move).
+double moved_mean_iou(const std::vector<UntouchedSample>& samples, Shape drawn, double reach,
+                      double lift, double girth, double stature) {
+  double sum = 0.0;
+  for (const UntouchedSample& x : samples) {
+    OrientedBox box = x.box;
+    for (int k : {0, 2}) {
+      box.center[k] = x.pivot[k] + reach * (x.box.center[k] - x.pivot[k]);
+    }
+    box.center.y() += lift;
+    box.half_extents = slimmed(box.half_extents, girth);
+    box = statured(box, stature);
+    sum += std::max(0.0, projected_points_iou(outline_points(box, drawn), x.agent, x.bbox));
+  }
+  return sum / static_cast<double>(samples.size());
+}
+
+// Fits one type's box to its untouched samples' bboxes: the reach and lift first (jointly),
+// then the girth, then the stature, each kept where it gains; none kept unless enough
+// samples show they gain kMinLiftGain together.
+void fit_box_move(const std::string& type, const std::vector<UntouchedSample>& samples,
+                  ShapeFit* fit) {
+  // The box moved (its centre's horizontal offset from the pivot scaled by `reach`, and
+  // lifted), slimmed (its two smaller half extents scaled by `girth`: a knife's box is
+  // thicker than its blade, a salt shaker's wider than the cylinder the bboxes show) and
+  // made lower (`stature`: a remote's box is taller than what the bboxes show), each
+  // judged by the bbox of the shape the renderer draws in the box: an ellipsoid's or a
+  // cylinder's is narrower than its box's, which the fit must not make up for.
+  const Shape drawn = shape_of(type);
+  const auto mean_iou = [&](double reach, double lift, double girth, double stature) {
+    return moved_mean_iou(samples, drawn, reach, lift, girth, stature);
+  };
+  const double unmoved = mean_iou(1.0, 0.0, 1.0, 1.0);
+  double best_iou = unmoved;
+  for (double reach : kReaches) {
+    for (int step = -kMaxLiftSteps; step <= kMaxLiftSteps; ++step) {
+      const double iou = mean_iou(reach, step * kLiftStep, 1.0, 1.0);
+      if (iou > best_iou) {
+        best_iou = iou;
+        fit->reach = reach;
+        fit->lift = step * kLiftStep;
+      }
+    }
+  }
+  for (double girth : kGirths) {
+    const double iou = mean_iou(fit->reach, fit->lift, girth, 1.0);
+    if (iou > best_iou) {
+      best_iou = iou;
+      fit->girth = girth;
+    }
+  }
+  for (double stature : kStatures) {
+    const double iou = mean_iou(fit->reach, fit->lift, fit->girth, stature);
+    if (iou > best_iou) {
+      best_iou = iou;
+      fit->stature = stature;
+    }
+  }
+  if (static_cast<int>(samples.size()) < kMinCalibrationSamples ||
+      best_iou < unmoved + kMinLiftGain) {
+    fit->reach = 1.0;
+    fit->lift = 0.0;
+    fit->girth = 1.0;
+    fit->stature = 1.0;
+  }
+  fit->mean_iou_moved = fit->moved() ? best_iou : unmoved;
+}
+
+}  // namespace
+
+ShapeCalibration calibrate_movable_shapes(const std::map<std::string, const SceneAsset*>& assets,
+                                          const std::vector<const Trajectory*>& trajectories) {
+  ShapeCalibration calibration;
+  // First the turn of each type's shape: the quarter turn that best matches the bboxes.
+  measure_quarter_turns(assets, trajectories, &calibration);
+  const std::set<std::string> movable_types = movable_types_of(assets);
+  choose_quarter_turns(movable_types, &calibration);
   // Then the height of each turned shape: the lift that best matches the bboxes.
   const SceneCopies turned =
       changed_copies(assets, [&](SceneAsset* a) { turn_movables(a, calibration.turns()); });
   for (const auto& entry : bbox_samples(turned.view, trajectories).untouched_samples) {
     const std::string& type = entry.first;
-    const std::vector<UntouchedSample>& samples = entry.second;
     if (movable_types.count(type) == 0) {
       continue;
     }
-    ShapeFit& fit = calibration.by_type[type];
-    // The box moved (its centre's horizontal offset from the pivot scaled by `reach`, and
-    // lifted), slimmed (its two smaller half extents scaled by `girth`: a knife's box is
-    // thicker than its blade, a salt shaker's wider than the cylinder the bboxes show) and
-    // made lower (`stature`: a remote's box is taller than what the bboxes show), each
-    // judged by the bbox of the shape the renderer draws in the box: an ellipsoid's or a
-    // cylinder's is narrower than its box's, which the fit must not make up for.
-    const Shape drawn = shape_of(type);
-    const auto mean_iou = [&](double reach, double lift, double girth, double stature) {
-      double sum = 0.0;
-      for (const UntouchedSample& x : samples) {
-        OrientedBox box = x.box;
-        for (int k : {0, 2}) {
-          box.center[k] = x.pivot[k] + reach * (x.box.center[k] - x.pivot[k]);
-        }
-        box.center.y() += lift;
-        box.half_extents = slimmed(box.half_extents, girth);
-        box = statured(box, stature);
-        sum += std::max(0.0, projected_points_iou(outline_points(box, drawn), x.agent, x.bbox));
-      }
-      return sum / static_cast<double>(samples.size());
-    };
-    const double unmoved = mean_iou(1.0, 0.0, 1.0, 1.0);
-    double best_iou = unmoved;
-    for (double reach : kReaches) {
-      for (int step = -kMaxLiftSteps; step <= kMaxLiftSteps; ++step) {
-        const double iou = mean_iou(reach, step * kLiftStep, 1.0, 1.0);
-        if (iou > best_iou) {
-          best_iou = iou;
-          fit.reach = reach;
-          fit.lift = step * kLiftStep;
-        }
-      }
-    }
-    for (double girth : kGirths) {
-      const double iou = mean_iou(fit.reach, fit.lift, girth, 1.0);
-      if (iou > best_iou) {
-        best_iou = iou;
-        fit.girth = girth;
-      }
-    }
-    for (double stature : kStatures) {
-      const double iou = mean_iou(fit.reach, fit.lift, fit.girth, stature);
-      if (iou > best_iou) {
-        best_iou = iou;
-        fit.stature = stature;
-      }
-    }
-    if (static_cast<int>(samples.size()) < kMinCalibrationSamples ||
-        best_iou < unmoved + kMinLiftGain) {
-      fit.reach = 1.0;
-      fit.lift = 0.0;
-      fit.girth = 1.0;
-      fit.stature = 1.0;
-    }
-    fit.mean_iou_moved = fit.moved() ? best_iou : unmoved;
+    fit_box_move(type, entry.second, &calibration.by_type[type]);
   }
   return calibration;
 }
