@@ -185,136 +185,188 @@ double ReplaySummary::interaction_success_rate() const {
   return ratio(interaction_successes, interactions);
 }
 
-std::string replay_report_json(const std::string& split, InteractMode mode,
-                               const std::vector<ReplayEpisode>& episodes, double seconds) {
+namespace {
+
+// A failure's "action:reason", the key failures are counted by.
+std::string failure_key(const ReplayFailure& f) {
+  return f.action + ":" + std::string(failure_reason_name(f.reason));
+}
+
+// A failed episode's entry in "failed_episodes": its goal conditions, its first failure and
+// its first mask disagreement, where it has them.
+json failed_episode_json(const ReplayEpisode& e) {
+  json f = {{"trajectory", e.trajectory},
+            {"floor_plan", e.floor_plan},
+            {"goal_conditions_met", e.goal.met},
+            {"goal_conditions_total", e.goal.total}};
+  if (!e.failures.empty()) {
+    const ReplayFailure& x = e.failures.front();
+    f["first_failure"] = {{"step", x.step},
+                          {"action", x.action},
+                          {"object_id", x.object_id},
+                          {"reason", std::string(failure_reason_name(x.reason))},
+                          {"message", x.message}};
+  }
+  if (const ReplayEpisode::MaskRecord* m = first_disagreement(e)) {
+    f["first_disagreement"] = {{"step", m->step},
+                               {"action", m->action},
+                               {"target", m->target_id},
+                               {"chosen", m->chosen_id},
+                               {"iou", m->iou}};
+  }
+  return f;
+}
+
+// The episodes' summaries (overall, by room type, by task type) and failure counts.
+struct EpisodeTallies {
   ReplaySummary all;
   std::map<std::string, ReplaySummary> by_room;
   std::map<std::string, ReplaySummary> by_task;
-  std::map<std::string, int> first_failures;
-  std::map<std::string, int> all_failures;
-  json failed = json::array();
+  std::map<std::string, int> first_failures;  // failed episodes, by their first failure
+  std::map<std::string, int> all_failures;    // failed actions, by failure_key
+  json failed = json::array();                // failed_episode_json of each failed episode
+};
+
+EpisodeTallies tally_episodes(const std::vector<ReplayEpisode>& episodes) {
+  EpisodeTallies t;
   for (const ReplayEpisode& e : episodes) {
-    all.add(e);
-    by_room[std::string(room_type_name(e.room_type))].add(e);
-    by_task[std::string(task_type_name(e.task_type))].add(e);
+    t.all.add(e);
+    t.by_room[std::string(room_type_name(e.room_type))].add(e);
+    t.by_task[std::string(task_type_name(e.task_type))].add(e);
     for (const ReplayFailure& f : e.failures) {
-      ++all_failures[f.action + ":" + std::string(failure_reason_name(f.reason))];
+      ++t.all_failures[failure_key(f)];
     }
     if (!e.goal_success()) {
-      const std::string first =
-          e.failures.empty() ? "goal_unmet_without_failure"
-                             : e.failures.front().action + ":" +
-                                   std::string(failure_reason_name(e.failures.front().reason));
-      ++first_failures[first];
-      json f = {{"trajectory", e.trajectory},
-                {"floor_plan", e.floor_plan},
-                {"goal_conditions_met", e.goal.met},
-                {"goal_conditions_total", e.goal.total}};
-      if (!e.failures.empty()) {
-        const ReplayFailure& x = e.failures.front();
-        f["first_failure"] = {{"step", x.step},
-                              {"action", x.action},
-                              {"object_id", x.object_id},
-                              {"reason", std::string(failure_reason_name(x.reason))},
-                              {"message", x.message}};
-      }
-      if (const ReplayEpisode::MaskRecord* m = first_disagreement(e)) {
-        f["first_disagreement"] = {{"step", m->step},
-                                   {"action", m->action},
-                                   {"target", m->target_id},
-                                   {"chosen", m->chosen_id},
-                                   {"iou", m->iou}};
-      }
-      failed.push_back(std::move(f));
+      ++t.first_failures[e.failures.empty() ? "goal_unmet_without_failure"
+                                            : failure_key(e.failures.front())];
+      t.failed.push_back(failed_episode_json(e));
     }
   }
-  json out = summary_json(all);
-  out["split"] = split;
-  out["interact"] = mode == InteractMode::kObjectId ? "objectid" : "mask";
-  out["goal_successes"] = all.goal_successes;
-  out["wall_seconds"] = seconds;
-  json rooms = json::object();
-  for (const auto& [room, s] : by_room) {
-    rooms[room] = summary_json(s);
+  return t;
+}
+
+// Summaries by name, as a JSON object of summary_json.
+json summaries_json(const std::map<std::string, ReplaySummary>& by_name) {
+  json out = json::object();
+  for (const auto& [name, s] : by_name) {
+    out[name] = summary_json(s);
   }
-  out["by_room_type"] = rooms;
-  json tasks = json::object();
-  for (const auto& [task, s] : by_task) {
-    tasks[task] = summary_json(s);
-  }
-  out["by_task_type"] = tasks;
-  // Mask fidelity by the recorded target's type, and the commonest confusions.
-  std::map<std::string, std::array<double, 3>> by_target;  // interactions, agreements, iou sum
-  std::map<std::string, std::map<std::string, std::array<double, 3>>> by_target_action;
-  std::map<std::string, int> confusions;
+  return out;
+}
+
+// Mask fidelity by the recorded target's type (and, within it, by action), and the
+// confusions of one type for another, counted over the mask records.
+struct MaskTallies {
+  using Fidelity = std::array<double, 3>;  // interactions, agreements, iou sum
+  std::map<std::string, Fidelity> by_target;
+  std::map<std::string, std::map<std::string, Fidelity>> by_target_action;
+  std::map<std::string, int> confusions;  // "target -> chosen" type
+};
+
+MaskTallies tally_masks(const std::vector<ReplayEpisode>& episodes) {
+  MaskTallies t;
   for (const ReplayEpisode& e : episodes) {
     for (const auto& m : e.mask_records) {
-      for (auto* t : {&by_target[m.target_type], &by_target_action[m.target_type][m.action]}) {
-        (*t)[0] += 1;
-        (*t)[1] += m.chosen_type == m.target_type ? 1 : 0;
-        (*t)[2] += m.iou;
+      for (auto* f : {&t.by_target[m.target_type], &t.by_target_action[m.target_type][m.action]}) {
+        (*f)[0] += 1;
+        (*f)[1] += m.chosen_type == m.target_type ? 1 : 0;
+        (*f)[2] += m.iou;
       }
       if (m.chosen_type != m.target_type) {
-        ++confusions[m.target_type + " -> " + (m.chosen_type.empty() ? "nothing" : m.chosen_type)];
+        ++t.confusions[m.target_type + " -> " +
+                       (m.chosen_type.empty() ? "nothing" : m.chosen_type)];
       }
     }
   }
-  if (!by_target.empty()) {
-    json targets = json::object();
-    for (const auto& [type, t] : by_target) {
-      json actions = json::object();
-      for (const auto& [action, a] : by_target_action[type]) {
-        actions[action] = {{"interactions", static_cast<int>(a[0])},
-                           {"agreement", a[1] / a[0]},
-                           {"mask_iou", a[2] / a[0]}};
-      }
-      targets[type] = {{"interactions", static_cast<int>(t[0])},
-                       {"agreement", t[1] / t[0]},
-                       {"mask_iou", t[2] / t[0]},
-                       {"by_action", actions}};
+  return t;
+}
+
+// "mask_by_target_type": each target type's interactions, agreement and mean mask IoU,
+// overall and by action.
+json mask_by_target_json(const MaskTallies& t) {
+  json targets = json::object();
+  for (const auto& [type, f] : t.by_target) {
+    json actions = json::object();
+    for (const auto& [action, a] : t.by_target_action.at(type)) {
+      actions[action] = {{"interactions", static_cast<int>(a[0])},
+                         {"agreement", a[1] / a[0]},
+                         {"mask_iou", a[2] / a[0]}};
     }
-    out["mask_by_target_type"] = targets;
-    out["mask_confusions"] = confusions;
-    json records = json::array();
-    for (const ReplayEpisode& e : episodes) {
-      for (const auto& m : e.mask_records) {
-        records.push_back({{"trajectory", e.trajectory},
-                           {"step", m.step},
-                           {"action", m.action},
-                           {"target", m.target_id},
-                           {"target_type", m.target_type},
-                           {"chosen", m.chosen_id},
-                           {"chosen_type", m.chosen_type},
-                           {"iou", m.iou},
-                           {"recorded_box", m.recorded_box},
-                           {"rendered_box", m.rendered_box},
-                           {"recorded_pixels", m.recorded_pixels},
-                           {"rendered_pixels", m.rendered_pixels},
-                           {"after_failure", m.after_failure}});
-      }
-    }
-    out["mask_records"] = records;
-    // The same figures over interactions no earlier failure led to: the renderer's own
-    // fidelity, apart from what a failed interaction does to the rest of its episode.
-    long long clean = 0;
-    long long clean_agreements = 0;
-    double clean_iou = 0.0;
-    for (const ReplayEpisode& e : episodes) {
-      for (const auto& m : e.mask_records) {
-        if (!m.after_failure) {
-          ++clean;
-          clean_agreements += !m.chosen_id.empty() && m.chosen_id == m.target_id ? 1 : 0;
-          clean_iou += m.iou;
-        }
-      }
-    }
-    out["mask_interactions_before_failure"] = clean;
-    out["mask_agreement_before_failure"] = ratio(clean_agreements, clean);
-    out["mask_iou_before_failure"] = clean > 0 ? clean_iou / static_cast<double>(clean) : 0.0;
+    targets[type] = {{"interactions", static_cast<int>(f[0])},
+                     {"agreement", f[1] / f[0]},
+                     {"mask_iou", f[2] / f[0]},
+                     {"by_action", actions}};
   }
-  out["failed_episodes_by_first_failure"] = first_failures;
-  out["failed_actions_by_reason"] = all_failures;
-  out["failed_episodes"] = failed;
+  return targets;
+}
+
+// "mask_records": every mask interaction of every episode.
+json mask_records_json(const std::vector<ReplayEpisode>& episodes) {
+  json records = json::array();
+  for (const ReplayEpisode& e : episodes) {
+    for (const auto& m : e.mask_records) {
+      records.push_back({{"trajectory", e.trajectory},
+                         {"step", m.step},
+                         {"action", m.action},
+                         {"target", m.target_id},
+                         {"target_type", m.target_type},
+                         {"chosen", m.chosen_id},
+                         {"chosen_type", m.chosen_type},
+                         {"iou", m.iou},
+                         {"recorded_box", m.recorded_box},
+                         {"rendered_box", m.rendered_box},
+                         {"recorded_pixels", m.recorded_pixels},
+                         {"rendered_pixels", m.rendered_pixels},
+                         {"after_failure", m.after_failure}});
+    }
+  }
+  return records;
+}
+
+// The mask figures over interactions no earlier failure led to: the renderer's own
+// fidelity, apart from what a failed interaction does to the rest of its episode.
+void add_mask_before_failure(const std::vector<ReplayEpisode>& episodes, json* out) {
+  long long clean = 0;
+  long long clean_agreements = 0;
+  double clean_iou = 0.0;
+  for (const ReplayEpisode& e : episodes) {
+    for (const auto& m : e.mask_records) {
+      if (!m.after_failure) {
+        ++clean;
+        clean_agreements += !m.chosen_id.empty() && m.chosen_id == m.target_id ? 1 : 0;
+        clean_iou += m.iou;
+      }
+    }
+  }
+  (*out)["mask_interactions_before_failure"] = clean;
+  (*out)["mask_agreement_before_failure"] = ratio(clean_agreements, clean);
+  (*out)["mask_iou_before_failure"] = clean > 0 ? clean_iou / static_cast<double>(clean) : 0.0;
+}
+
+}  // namespace
+
+std::string replay_report_json(const std::string& split, InteractMode mode,
+                               const std::vector<ReplayEpisode>& episodes, double seconds) {
+  const EpisodeTallies t = tally_episodes(episodes);
+  json out = summary_json(t.all);
+  out["split"] = split;
+  out["interact"] = mode == InteractMode::kObjectId ? "objectid" : "mask";
+  out["goal_successes"] = t.all.goal_successes;
+  out["wall_seconds"] = seconds;
+  out["by_room_type"] = summaries_json(t.by_room);
+  out["by_task_type"] = summaries_json(t.by_task);
+  // Mask fidelity by the recorded target's type, and the commonest confusions (only where
+  // the episodes recorded mask interactions).
+  const MaskTallies masks = tally_masks(episodes);
+  if (!masks.by_target.empty()) {
+    out["mask_by_target_type"] = mask_by_target_json(masks);
+    out["mask_confusions"] = masks.confusions;
+    out["mask_records"] = mask_records_json(episodes);
+    add_mask_before_failure(episodes, &out);
+  }
+  out["failed_episodes_by_first_failure"] = t.first_failures;
+  out["failed_actions_by_reason"] = t.all_failures;
+  out["failed_episodes"] = t.failed;
   return out.dump(2);
 }
 
