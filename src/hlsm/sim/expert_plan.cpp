@@ -1,11 +1,34 @@
 #include "hlsm/sim/expert_plan.h"
 
 #include "hlsm/core/error.h"
+#include "hlsm/core/object_id.h"
 #include "hlsm/sim/episode_setup.h"
 #include "hlsm/sim/expert_replay.h"
 #include "hlsm/sim/world.h"
 
 namespace hlsm {
+
+namespace {
+
+constexpr double kUnknownHalfExtent = 0.1;
+
+// A target the replay's world does not hold (an earlier expert action failed here, so a
+// slice was never cut): its type from the id, and its place from the whole it is cut
+// from, else a small box at the id's position.
+bool target_from_id(const World& world, const std::string& id, ExpertInteraction* step) {
+  const auto parsed = try_parse_object_id(id);
+  if (!parsed) {
+    return false;
+  }
+  step->object_type = parsed->object_type();
+  const int whole = parsed->is_slice() ? world.resolve(id.substr(0, id.rfind('|'))) : -1;
+  step->box = whole >= 0 ? world.objects()[whole].box
+                         : OrientedBox::axis_aligned(Vec3(parsed->x, parsed->y, parsed->z),
+                                                     Vec3::Constant(kUnknownHalfExtent));
+  return true;
+}
+
+}  // namespace
 
 std::vector<ExpertInteraction> expert_interactions(const SceneAsset& asset,
                                                    const Trajectory& trajectory) {
@@ -22,12 +45,13 @@ std::vector<ExpertInteraction> expert_interactions(const SceneAsset& asset,
       step.action = action.type;
       step.object_id = action.object_id;
       const int target = world.resolve(action.object_id);
-      if (target < 0) {
+      if (target >= 0) {
+        step.object_type = world.objects()[target].type;
+        step.box = world.objects()[target].box;
+      } else if (!target_from_id(world, action.object_id, &step)) {
         throw Error(trajectory.path.string() + ": low action " + std::to_string(i) + " targets '" +
-                    action.object_id + "', which the scene does not hold");
+                    action.object_id + "', which is not an objectId");
       }
-      step.object_type = world.objects()[target].type;
-      step.box = world.objects()[target].box;
       steps.push_back(std::move(step));
     }
     world.step(action);
