@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -52,6 +53,27 @@ inline std::optional<std::filesystem::path> shared_data() {
   }
   return std::nullopt;
 }
+
+// The scene cache of the integration tests: HLSM_TEST_SCENES, which CTest sets to the one
+// cache its scenes.build fixture compiled the 120 floor plans into; else (a test run by hand)
+// a fresh temporary directory, which SceneLibrary::open then builds into.
+class SceneCache {
+ public:
+  SceneCache() {
+    if (const char* env = std::getenv("HLSM_TEST_SCENES"); env != nullptr && *env != '\0') {
+      path_ = env;
+    } else {
+      temp_ = std::make_unique<TempDir>();
+      path_ = temp_->path();
+    }
+  }
+
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::unique_ptr<TempDir> temp_;
+  std::filesystem::path path_;
+};
 
 }  // namespace hlsm::testing
 

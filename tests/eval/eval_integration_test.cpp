@@ -32,7 +32,7 @@ class EvalIntegration : public ::testing::Test {
       no_renderer_ = e.what();
       return;
     }
-    cache_ = new testing::TempDir();
+    cache_ = new testing::SceneCache();
     library_ = new SceneLibrary(SceneLibrary::open(*shared, cache_->path()));
     const AlfredData data = AlfredData::open(*shared / "alfred");
     trajectories_ = new std::vector<Trajectory>(data.load_split("valid_unseen"));
@@ -65,7 +65,7 @@ class EvalIntegration : public ::testing::Test {
 
   static inline Renderer* renderer_ = nullptr;
   static inline std::string no_renderer_;
-  static inline testing::TempDir* cache_ = nullptr;
+  static inline testing::SceneCache* cache_ = nullptr;
   static inline SceneLibrary* library_ = nullptr;
   static inline std::vector<Trajectory>* trajectories_ = nullptr;
 };

@@ -1,7 +1,8 @@
 // Expert replay on the real data: the simulator's fidelity target (goal success >= 0.98 by
 // objectId on train, valid_seen and valid_unseen), per task type as well, and the
-// renderer's by ALFRED's recorded masks on valid_seen. Builds the 120 scenes into a
-// temporary cache first; skips, saying so, without the shared data.
+// renderer's by ALFRED's recorded masks on valid_seen. Reads the scenes the scenes.build
+// fixture compiled (built into a temporary cache first when run by hand); skips, saying so,
+// without the shared data.
 
 #include <map>
 #include <memory>
@@ -27,7 +28,7 @@ class ReplayIntegration : public ::testing::Test {
     if (!shared) {
       return;
     }
-    cache_ = new testing::TempDir();
+    cache_ = new testing::SceneCache();
     library_ = new SceneLibrary(SceneLibrary::open(*shared, cache_->path()));
     data_ = new AlfredData(AlfredData::open(*shared / "alfred"));
   }
@@ -50,12 +51,12 @@ class ReplayIntegration : public ::testing::Test {
     return out;
   }
 
-  static testing::TempDir* cache_;
+  static testing::SceneCache* cache_;
   static SceneLibrary* library_;
   static AlfredData* data_;
 };
 
-testing::TempDir* ReplayIntegration::cache_ = nullptr;
+testing::SceneCache* ReplayIntegration::cache_ = nullptr;
 SceneLibrary* ReplayIntegration::library_ = nullptr;
 AlfredData* ReplayIntegration::data_ = nullptr;
 
