@@ -7,10 +7,10 @@
 
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/core/paths.h"
-#include "hlsm/sim/episode_setup.h"
-#include "hlsm/sim/expert_replay.h"
-#include "hlsm/sim/renderer.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/render/renderer.h"
+#include "hlsm/sim/replay/expert_replay.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include "hlsm/eval/episode_runner.h"
 #include "hlsm/lowlevel/interaction_pose.h"
 #include "hlsm/perception/perception.h"
-#include "hlsm/sim/renderer.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/render/renderer.h"
 #include "hlsm/sim/sim_env.h"
 
 #include "test_support.h"

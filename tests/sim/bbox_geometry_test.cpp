@@ -1,11 +1,11 @@
 // The expert's camera against ALFRED's bboxes: a box's projection covers the pixels it
 // should, a box behind the camera has none, and a drawn cylinder is judged by its outline.
 
-#include "hlsm/sim/bbox_geometry.h"
+#include "hlsm/sim/assets/bbox_geometry.h"
 
 #include <gtest/gtest.h>
 
-#include "hlsm/sim/mesh.h"
+#include "hlsm/sim/render/mesh.h"
 
 namespace hlsm {
 namespace {

@@ -1,7 +1,8 @@
 // The data rule: a scene asset is built from the floor plan's own data and the train
 // split's annotations alone. Removing every valid and test trajectory leaves the built
 // assets byte-identical, and every episode's initial world depends on its scene record
-// alone. Needs the shared data (skips without it) and builds the scenes twice (~2 min).
+// alone. Needs the shared data (skips without it); builds the scenes once more (~40 s) beside
+// the suite's shared cache.
 
 #include <algorithm>
 #include <filesystem>
@@ -12,8 +13,8 @@
 
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/core/paths.h"
-#include "hlsm/sim/episode_setup.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 #include "test_support.h"
 
@@ -51,18 +52,18 @@ TEST(DataRuleIntegration, AssetsBuiltWithoutTheEvaluationSplitsAreByteIdentical)
   const std::string stamp = scene_input_stamp(shared);
   ASSERT_EQ(scene_input_stamp(view), stamp) << "the stamp reads more than train's data";
 
-  build_scene_assets(shared, tmp.path() / "full", stamp);
+  const testing::SceneCache cache;
+  const SceneLibrary library = SceneLibrary::open(shared, cache.path());
   build_scene_assets(view, tmp.path() / "train_only", stamp);
-  const auto names = asset_files(tmp.path() / "full");
+  const auto names = asset_files(library.directory());
   ASSERT_EQ(names, asset_files(tmp.path() / "train_only"));
   ASSERT_GE(names.size(), 120u);
   for (const std::string& name : names) {
-    EXPECT_EQ(read_file(tmp.path() / "full" / name), read_file(tmp.path() / "train_only" / name))
+    EXPECT_EQ(read_file(library.directory() / name), read_file(tmp.path() / "train_only" / name))
         << name << " differs when the valid and test splits are removed";
   }
 
   // Every episode of the evaluation splits starts from its scene record alone.
-  const SceneLibrary library = SceneLibrary::from_directory(tmp.path() / "full", stamp);
   const AlfredData data = AlfredData::open(shared / "alfred");
   for (const char* split : {"valid_seen", "valid_unseen"}) {
     const std::vector<Trajectory> trajectories = data.load_split(split);

@@ -1,4 +1,4 @@
-#include "hlsm/sim/episode_setup.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 #include <cmath>
 #include <string>

@@ -1,7 +1,7 @@
 // The renderer's meshes: every vertex on the shape inscribed in the box, cylinders along
 // the axis whose cross-section is round, open tops without an upward cap.
 
-#include "hlsm/sim/mesh.h"
+#include "hlsm/sim/render/mesh.h"
 
 #include <algorithm>
 #include <cmath>

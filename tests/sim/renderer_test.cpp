@@ -4,7 +4,7 @@
 // and only what changed equal those of a whole-scene upload, there and along expert
 // replays.
 
-#include "hlsm/sim/renderer.h"
+#include "hlsm/sim/render/renderer.h"
 
 #include <cmath>
 #include <cstring>
@@ -16,9 +16,9 @@
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/alfred/trajectory_reader.h"
 #include "hlsm/core/error.h"
-#include "hlsm/sim/episode_setup.h"
-#include "hlsm/sim/expert_replay.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/replay/expert_replay.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 #include "test_support.h"
 

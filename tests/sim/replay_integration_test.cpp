@@ -12,9 +12,9 @@
 
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/core/error.h"
-#include "hlsm/sim/expert_replay.h"
-#include "hlsm/sim/renderer.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/render/renderer.h"
+#include "hlsm/sim/replay/expert_replay.h"
 
 #include "test_support.h"
 

@@ -1,4 +1,4 @@
-#include "hlsm/sim/replay_text.h"
+#include "hlsm/sim/replay/replay_text.h"
 
 #include <gtest/gtest.h>
 

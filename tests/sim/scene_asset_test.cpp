@@ -1,4 +1,4 @@
-#include "hlsm/sim/scene_asset.h"
+#include "hlsm/sim/scene/scene_asset.h"
 
 #include <string>
 
@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hlsm/core/error.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
 
 #include "scene_fixture.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-#include "hlsm/sim/scene_builder.h"
+#include "hlsm/sim/assets/scene_builder.h"
 
 #include <algorithm>
 #include <string>

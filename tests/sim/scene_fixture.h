@@ -13,8 +13,8 @@
 #include <string>
 
 #include "hlsm/core/geometry.h"
-#include "hlsm/sim/scene_asset.h"
-#include "hlsm/sim/world.h"
+#include "hlsm/sim/scene/scene_asset.h"
+#include "hlsm/sim/world/world.h"
 
 namespace hlsm::testing {
 

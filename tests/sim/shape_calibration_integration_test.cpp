@@ -11,10 +11,10 @@
 
 #include "hlsm/core/ontology.h"
 #include "hlsm/core/paths.h"
-#include "hlsm/sim/scene_asset.h"
-#include "hlsm/sim/scene_library.h"
-#include "hlsm/sim/shape_calibration.h"
-#include "hlsm/sim/slice_calibration.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/assets/shape_calibration.h"
+#include "hlsm/sim/assets/slice_calibration.h"
+#include "hlsm/sim/scene/scene_asset.h"
 
 #include "test_support.h"
 

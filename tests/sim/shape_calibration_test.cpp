@@ -1,11 +1,11 @@
 // Shape calibration: the turns and moves applied to movable references (on the real data:
 // shape_calibration_integration_test.cpp).
 
-#include "hlsm/sim/shape_calibration.h"
+#include "hlsm/sim/assets/shape_calibration.h"
 
 #include <gtest/gtest.h>
 
-#include "hlsm/sim/scene_asset.h"
+#include "hlsm/sim/scene/scene_asset.h"
 
 namespace hlsm {
 namespace {

@@ -1,6 +1,6 @@
 // Slice calibration: rows turned in metres, and only the named types' rows.
 
-#include "hlsm/sim/slice_calibration.h"
+#include "hlsm/sim/assets/slice_calibration.h"
 
 #include <gtest/gtest.h>
 

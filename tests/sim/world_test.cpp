@@ -1,4 +1,4 @@
-#include "hlsm/sim/world.h"
+#include "hlsm/sim/world/world.h"
 
 #include <algorithm>
 #include <functional>
@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hlsm/alfred/goal_conditions.h"
-#include "hlsm/sim/receptacle_rules.h"
+#include "hlsm/sim/scene/receptacle_rules.h"
 
 #include "scene_fixture.h"
 

@@ -24,11 +24,11 @@
 #include "hlsm/mapping/object_voxels.h"
 #include "hlsm/mapping/pose_tracker.h"
 #include "hlsm/mapping/voxel_map.h"
-#include "hlsm/sim/episode_setup.h"
-#include "hlsm/sim/expert_replay.h"
-#include "hlsm/sim/frame_images.h"
-#include "hlsm/sim/renderer.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/render/frame_images.h"
+#include "hlsm/sim/render/renderer.h"
+#include "hlsm/sim/replay/expert_replay.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 namespace hlsm {
 

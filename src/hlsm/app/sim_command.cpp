@@ -17,13 +17,13 @@
 #include "hlsm/core/paths.h"
 #include "hlsm/core/png_image.h"
 #include "hlsm/core/progress.h"
-#include "hlsm/sim/episode_check.h"
-#include "hlsm/sim/episode_setup.h"
-#include "hlsm/sim/expert_replay.h"
-#include "hlsm/sim/frame_images.h"
-#include "hlsm/sim/renderer.h"
-#include "hlsm/sim/replay_text.h"
-#include "hlsm/sim/scene_library.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/render/frame_images.h"
+#include "hlsm/sim/render/renderer.h"
+#include "hlsm/sim/replay/expert_replay.h"
+#include "hlsm/sim/replay/replay_text.h"
+#include "hlsm/sim/world/episode_check.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 namespace hlsm {
 

@@ -1,25 +1,10 @@
-add_library(hlsm_sim
-  bbox_geometry.cpp
-  calibration_support.cpp
-  episode_check.cpp
-  episode_setup.cpp
-  expert_plan.cpp
-  expert_replay.cpp
-  frame_images.cpp
-  mesh.cpp
-  navigability.cpp
-  receptacle_rules.cpp
-  renderer.cpp
-  replay_text.cpp
-  scene_asset.cpp
-  scene_builder.cpp
-  scene_library.cpp
-  shape_calibration.cpp
-  sim_env.cpp
-  slice_calibration.cpp
-  world.cpp
-)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-target_link_libraries(hlsm_sim
-  PUBLIC hlsm_alfred hlsm_env
-  PRIVATE nlohmann_json::nlohmann_json OpenGL::OpenGL OpenGL::EGL)
+# The simulator, one library per part, dependencies pointing downwards:
+# scene <- world <- render <- replay <- assets <- sim (the Env implementation).
+add_subdirectory(scene)
+add_subdirectory(world)
+add_subdirectory(render)
+add_subdirectory(replay)
+add_subdirectory(assets)
+
+add_library(hlsm_sim sim_env.cpp)
+target_link_libraries(hlsm_sim PUBLIC hlsm_sim_assets hlsm_sim_replay hlsm_sim_render hlsm_env)

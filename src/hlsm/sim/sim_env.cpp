@@ -1,9 +1,9 @@
 #include "hlsm/sim/sim_env.h"
 
 #include "hlsm/core/error.h"
-#include "hlsm/sim/episode_setup.h"
-#include "hlsm/sim/expert_plan.h"
-#include "hlsm/sim/frame_images.h"
+#include "hlsm/sim/render/frame_images.h"
+#include "hlsm/sim/replay/expert_plan.h"
+#include "hlsm/sim/world/episode_setup.h"
 
 namespace hlsm {
 

@@ -13,9 +13,9 @@
 #include "hlsm/alfred/trajectory.h"
 #include "hlsm/env/env.h"
 #include "hlsm/env/episode_oracle.h"
-#include "hlsm/sim/renderer.h"
-#include "hlsm/sim/scene_library.h"
-#include "hlsm/sim/world.h"
+#include "hlsm/sim/assets/scene_library.h"
+#include "hlsm/sim/render/renderer.h"
+#include "hlsm/sim/world/world.h"
 
 namespace hlsm {
 
