@@ -88,7 +88,7 @@ std::string scene_input_stamp(const fs::path& shared_dir) {
     require_directory(root, "building scenes");
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
       if (entry.is_regular_file()) {
-        files.emplace_back(fs::relative(entry.path(), shared_dir).string(), entry.path());
+        files.emplace_back(entry.path().lexically_relative(shared_dir).string(), entry.path());
       }
     }
   }
