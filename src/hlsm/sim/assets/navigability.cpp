@@ -29,11 +29,11 @@ Polygon footprint(const OrientedBox& box) {
   }
   Polygon hull(2 * points.size());
   std::size_t k = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) {
+  for (const Point& p : points) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) {
       --k;
     }
-    hull[k++] = points[i];
+    hull[k++] = p;
   }
   for (std::size_t i = points.size() - 1, lower = k + 1; i > 0; --i) {
     while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i - 1]) <= 0.0) {

@@ -21,7 +21,7 @@ std::vector<std::string> episode_setup_problems(const SceneAsset& asset, const S
   const AgentState& agent = world.agent();
   const auto cell = [](double metres) { return static_cast<int>(std::lround(metres / 0.25)); };
   if (!world.navigable(cell(agent.x), cell(agent.z))) {
-    problems.push_back("the agent starts on a cell that is not navigable");
+    problems.emplace_back("the agent starts on a cell that is not navigable");
   }
   for (const ObjectPose& pose : scene.object_poses) {
     const Vec3 at(pose.position.x, pose.position.y, pose.position.z);
@@ -66,7 +66,9 @@ ContainmentCheck check_containment(const World& world, const Trajectory& t) {
     if (got == wanted) {
       ++check.agreed;
     } else {
-      check.disagreements.push_back(world.objects()[object].id + ": " + got + " vs " + wanted);
+      std::string line = world.objects()[object].id;
+      line += ": " + got + " vs " + wanted;
+      check.disagreements.push_back(std::move(line));
     }
   }
   return check;
