@@ -78,6 +78,28 @@ TEST(EpisodeSetup, APlansIdResolvesToTheObjectOfItsTypeNearestIt) {
   EXPECT_EQ(world.resolve(format_object_id("Tomato", 0.0, 0.72, -1.0)), -1);  // no tomato
 }
 
+// A closed container holds what lies inside it: an apple sunk 2 cm into the top of the
+// fridge's box (its bottom inside, its centre above) is not in the fridge, and one inside
+// is.
+TEST(EpisodeSetup, AClosedContainerHoldsWhatLiesInsideItNotWhatDipsIntoIt) {
+  const SceneAsset asset = testing::kitchen_asset();
+  const auto parent_at = [&](double y) {
+    Trajectory t;
+    t.scene.floor_plan = "FloorPlan7";
+    t.scene.scene_num = 7;
+    ObjectPose apple;
+    apple.object_name = "Apple_0a1b2c3d";
+    apple.position = {1.1, y, 0.0};
+    t.scene.object_poses.push_back(apple);
+    const World world = make_episode_world(asset, t);
+    const int index = world.find(format_object_id("Apple", 1.1, y, 0.0));
+    return world.objects()[index].parent;
+  };
+  const World world(asset);
+  EXPECT_EQ(parent_at(1.78), -1);  // the fridge's top is at 1.8 m
+  EXPECT_EQ(parent_at(1.0), world.find(testing::kFridge));
+}
+
 // Knives posed a few centimetres over the counter (top at 0.9 m): a type whose reference
 // settles comes down onto it; one that does not, or one floating higher (on something
 // else), stays where its pose puts it.

@@ -57,7 +57,9 @@ int initial_parent(const World& world, int index) {
       const double above = hides_contents(c.type) ? -0.01 : 0.05;
       const bool at_height = local.y() >= -c.box.half_extents.y() - 0.02 &&
                              local.y() <= c.box.half_extents.y() + above;
-      if (inside_footprint && at_height && c.box.volume() < best_volume) {
+      // What a closed container holds lies inside it, not only its bottom or a corner.
+      const bool holds = !hides_contents(c.type) || c.box.contains(o.box.center, 0.0);
+      if (inside_footprint && at_height && holds && c.box.volume() < best_volume) {
         best_volume = c.box.volume();
         best = r;
       }
