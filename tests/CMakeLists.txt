@@ -69,6 +69,7 @@ endfunction()
 
 hlsm_module_tests(core hlsm_core)
 hlsm_module_tests(alfred hlsm_alfred)
+hlsm_module_tests(language hlsm_language)
 hlsm_module_tests(env hlsm_env)
 hlsm_module_tests(sim hlsm_sim nlohmann_json::nlohmann_json SCENES)
 hlsm_module_tests(mapping hlsm_mapping)

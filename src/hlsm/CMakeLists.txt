@@ -1,6 +1,7 @@
 # One library per module; dependencies point downwards only (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(alfred)
+add_subdirectory(language)
 add_subdirectory(env)
 add_subdirectory(sim)
 add_subdirectory(perception)

@@ -1,0 +1,6 @@
+# The tokenizer of HLSM's language encoder (docs/language.md): no LibTorch here.
+add_library(hlsm_language
+  basic_tokenizer.cpp
+  utf8.cpp
+)
+target_link_libraries(hlsm_language PUBLIC hlsm_core hlsm_alfred)
