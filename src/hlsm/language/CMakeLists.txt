@@ -2,5 +2,7 @@
 add_library(hlsm_language
   basic_tokenizer.cpp
   utf8.cpp
+  vocabulary.cpp
+  wordpiece.cpp
 )
 target_link_libraries(hlsm_language PUBLIC hlsm_core hlsm_alfred)
