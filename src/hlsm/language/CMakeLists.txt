@@ -4,5 +4,6 @@ add_library(hlsm_language
   utf8.cpp
   vocabulary.cpp
   wordpiece.cpp
+  wordpiece_trainer.cpp
 )
 target_link_libraries(hlsm_language PUBLIC hlsm_core hlsm_alfred)
