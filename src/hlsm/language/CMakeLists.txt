@@ -1,6 +1,7 @@
 # The tokenizer of HLSM's language encoder (docs/language.md): no LibTorch here.
 add_library(hlsm_language
   basic_tokenizer.cpp
+  train_text.cpp
   utf8.cpp
   vocabulary.cpp
   wordpiece.cpp

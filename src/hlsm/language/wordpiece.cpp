@@ -11,9 +11,8 @@ namespace hlsm {
 std::vector<std::string> WordPieceTokenizer::word_pieces(std::string_view word) const {
   const std::vector<std::size_t> bounds = utf8_boundaries(word);
   const std::size_t chars = bounds.size() - 1;
-  const std::vector<std::string> unknown{std::string(kUnkToken)};
   if (chars > static_cast<std::size_t>(kMaxWordChars)) {
-    return unknown;
+    return {std::string(kUnkToken)};
   }
   std::vector<std::string> pieces;
   std::string candidate;
@@ -28,7 +27,7 @@ std::vector<std::string> WordPieceTokenizer::word_pieces(std::string_view word) 
       }
     }
     if (end == start) {
-      return unknown;
+      return {std::string(kUnkToken)};  // no piece from here: the whole word is unknown
     }
     pieces.push_back(candidate);
     start = end;
