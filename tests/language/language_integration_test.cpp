@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ double seconds_since(Clock::time_point start) {
 struct Trained {
   std::unique_ptr<AlfredData> data;
   std::vector<std::string> text;
-  WordPieceTraining training;
+  std::optional<WordPieceTraining> training;
   std::unique_ptr<WordPieceTokenizer> tokenizer;
 };
 
@@ -45,12 +46,12 @@ const Trained& trained(const std::filesystem::path& shared) {
     const auto train_start = Clock::now();
     t->training = train_wordpiece(t->text);
     const double train_s = seconds_since(train_start);
-    t->tokenizer = std::make_unique<WordPieceTokenizer>(t->training.vocabulary);
-    std::cout << "train text: " << t->text.size() << " descriptions, " << t->training.words
-              << " words, " << t->training.distinct_words << " distinct, alphabet "
-              << t->training.alphabet << " (loaded in " << load_s << " s)\n"
-              << "vocabulary: " << t->training.vocabulary.size() << " pieces, "
-              << t->training.merges << " merges, trained in " << train_s << " s\n";
+    t->tokenizer = std::make_unique<WordPieceTokenizer>(t->training->vocabulary);
+    std::cout << "train text: " << t->text.size() << " descriptions, " << t->training->words
+              << " words, " << t->training->distinct_words << " distinct, alphabet "
+              << t->training->alphabet << " (loaded in " << load_s << " s)\n"
+              << "vocabulary: " << t->training->vocabulary.size() << " pieces, "
+              << t->training->merges << " merges, trained in " << train_s << " s\n";
     return t;
   }();
   return *cached;
@@ -84,7 +85,7 @@ TEST(LanguageIntegration, RoundTripsTrainsTextWithoutUnknowns) {
   HLSM_REQUIRE_SHARED_DATA(shared);
   const Trained& t = trained(shared);
   const WordPieceTokenizer& tok = *t.tokenizer;
-  EXPECT_EQ(t.training.vocabulary.size(), kDefaultVocabSize);
+  EXPECT_EQ(t.training->vocabulary.size(), kDefaultVocabSize);
   int longest = 0;
   int truncated = 0;
   for (const std::string& text : t.text) {
@@ -109,14 +110,14 @@ TEST(LanguageIntegration, SavedVocabularyLoadsBackTheSame) {
   HLSM_REQUIRE_SHARED_DATA(shared);
   const Trained& t = trained(shared);
   testing::TempDir dir;
-  t.training.vocabulary.save(dir.path() / "vocab.txt");
+  t.training->vocabulary.save(dir.path() / "vocab.txt");
   const WordPieceTokenizer loaded(Vocabulary::load(dir.path() / "vocab.txt"));
-  EXPECT_EQ(loaded.vocabulary().tokens(), t.training.vocabulary.tokens());
+  EXPECT_EQ(loaded.vocabulary().tokens(), t.training->vocabulary.tokens());
   for (std::size_t i = 0; i < t.text.size(); i += 97) {
     EXPECT_EQ(loaded.encode(t.text[i]).ids, t.tokenizer->encode(t.text[i]).ids);
   }
   // Training again gives the same vocabulary.
-  EXPECT_EQ(train_wordpiece(t.text).vocabulary.tokens(), t.training.vocabulary.tokens());
+  EXPECT_EQ(train_wordpiece(t.text).vocabulary.tokens(), t.training->vocabulary.tokens());
 }
 
 TEST(LanguageIntegration, ReportsTheUnknownRateOnValidUnseen) {

@@ -55,6 +55,8 @@ class Vocabulary {
   int mask_id() const { return mask_id_; }
 
  private:
+  Vocabulary() = default;  // only through from_tokens, so every vocabulary is checked
+
   std::vector<std::string> tokens_;
   std::unordered_map<std::string, int> ids_;
   int unk_id_ = -1;

@@ -189,16 +189,14 @@ std::vector<std::pair<std::string, long long>> count_words(const std::vector<std
 
 WordPieceTraining train_wordpiece(const std::vector<std::string>& texts,
                                   const WordPieceTrainerOptions& options) {
-  WordPieceTraining result;
-  const auto counted = count_words(texts, result.words);
-  result.distinct_words = static_cast<int>(counted.size());
+  long long occurrences = 0;
+  const auto counted = count_words(texts, occurrences);
 
   std::set<char32_t> alphabet;
   for (const auto& entry : counted) {
     const std::vector<char32_t> chars = decode_utf8(entry.first);
     alphabet.insert(chars.begin(), chars.end());
   }
-  result.alphabet = static_cast<int>(alphabet.size());
   std::vector<std::string> tokens;
   for (const std::string_view special : {kPadToken, kUnkToken, kClsToken, kSepToken, kMaskToken}) {
     tokens.emplace_back(special);
@@ -224,9 +222,9 @@ WordPieceTraining train_wordpiece(const std::vector<std::string>& texts,
     }
   }
   Merger merger(std::move(words), std::move(tokens));
-  result.merges = merger.run(options.vocab_size, options.min_frequency);
-  result.vocabulary = Vocabulary::from_tokens(merger.take_tokens(), "<trained vocabulary>");
-  return result;
+  const int merges = merger.run(options.vocab_size, options.min_frequency);
+  return {Vocabulary::from_tokens(merger.take_tokens(), "<trained vocabulary>"), occurrences,
+          static_cast<int>(counted.size()), static_cast<int>(alphabet.size()), merges};
 }
 
 }  // namespace hlsm
