@@ -95,8 +95,9 @@ TEST(LanguageIntegration, RoundTripsTrainsTextWithoutUnknowns) {
     longest = std::max(longest, static_cast<int>(ids.size()));
     truncated += ids.size() > static_cast<std::size_t>(kDefaultMaxLength - 2) ? 1 : 0;
   }
-  std::cout << "train descriptions: longest " << longest << " pieces, " << truncated << " over "
-            << kDefaultMaxLength << " tokens with [CLS] and [SEP]\n";
+  std::cout << "train descriptions: longest " << longest << " pieces; " << truncated
+            << " longer than the " << kDefaultMaxLength - 2 << " that fit in " << kDefaultMaxLength
+            << " tokens with [CLS] and [SEP]\n";
   // Every goal (task_desc) fits HLSM's 50 tokens and decodes back to its normalised text
   // (train loaded again: train_split_text interleaves the goals with the high_descs).
   for (const std::string& desc : task_descs(t.data->load_split("train"))) {
