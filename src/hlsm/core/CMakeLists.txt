@@ -11,6 +11,7 @@ add_library(hlsm_core
   progress.cpp
   random.cpp
   rle_mask.cpp
+  safetensors.cpp
 )
 target_include_directories(hlsm_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hlsm_core PUBLIC fmt::fmt)
@@ -18,3 +19,4 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(hlsm_core PUBLIC Eigen3::Eigen)
 find_package(PNG REQUIRED)
 target_link_libraries(hlsm_core PRIVATE PNG::PNG)
+target_link_libraries(hlsm_core PRIVATE nlohmann_json::nlohmann_json)
