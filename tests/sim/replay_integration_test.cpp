@@ -83,8 +83,8 @@ TEST_F(ReplayIntegration, ValidSeenReplaysToSuccessHeldOut) {
   expect_goal_success("valid_seen", episodes, 0.97);
 }
 
-// valid_unseen's floor plans and episodes are held out. The target is 0.95; the
-// replay reaches 0.851: one cell of FloorPlan10, three steps from its layout, which the
+// valid_unseen's floor plans and episodes are held out. The target is 0.95; the replay
+// reaches 0.863: one cell of FloorPlan10, three steps from its layout, which the
 // navigability rule (fitted on train) does not add, blocks 33 of its 144 trajectories
 // (docs/simulator.md, "Measured fidelity").
 TEST_F(ReplayIntegration, ValidUnseenReplaysHeldOut) {
