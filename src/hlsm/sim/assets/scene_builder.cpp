@@ -264,8 +264,7 @@ int free_cells_in_front(const OrientedBox& box, int k, double sign,
 // The horizontal local axis of `box` whose face the line from its centre towards `toward`
 // (where the agent opens it) leaves through: a wide, shallow drawer faces the side it is
 // shallow on even when the agent stands off to its end. Where that face has no free floor
-// in front of it and another has, the one of those the line leaves through most nearly
-// (FloorPlan8's line leaves a drawer beside a sink through its side, by a hair).
+// in front of it and another has, the one of those the line leaves through most nearly.
 Vec3 facing_axis(const OrientedBox& box, const Vec3& toward,
                  const std::vector<std::array<int, 2>>& navigable) {
   Vec3 d = toward - box.center;
@@ -307,8 +306,8 @@ constexpr double kWallSetback = 0.1;
 constexpr double kFootprintReach = 0.3;
 
 // Windows and paintings hang on a wall, yet the metadata gives a corner window one box
-// over both its walls (FloorPlan320's: 2.8 m each way), which fills the room's corner. Such
-// a box is flattened to a panel against the face its id stands at.
+// over both its walls, which fills the room's corner. Such a box is flattened to a panel
+// against the face its id stands at.
 constexpr double kMaxWallDepth = 0.15;  // half extents
 constexpr double kWallPanel = 0.025;
 
@@ -330,9 +329,8 @@ void flatten_against_wall(StaticObject* o) {
 // pivot (the id's height) sits at the box's bottom, where what stands on the shelf stands
 // and where ALFRED's masks of the shelf are. Drawn at the box's top, the board hung up to
 // 0.3 m too high, among what stands on the shelf below. Such a box becomes the board under
-// it, its top at the box's bottom (also where the pivot is a few centimetres up:
-// FloorPlan227's cards lie lower; a board inside the box's bottom put FloorPlan302's CDs
-// 2 cm too high).
+// it, its top at the box's bottom (also where the pivot is a few centimetres up: what
+// stands on the shelf lies at the box's bottom, not at the pivot).
 // A pivot away from the box (a shelf matched to another object's box) leaves it alone.
 constexpr double kShelfBoard = 0.02;  // thickness
 constexpr double kPivotSlack = 0.03;  // how far outside the box the pivot may lie
@@ -350,9 +348,9 @@ void shelf_board(StaticObject* o) {
   b.half_extents.y() = kShelfBoard / 2.0;
 }
 
-// FloorPlan419's bathtub basin has a metadata box from the world's origin to the far
-// corner of the room (3.2 m long, over the toilet and the garbage can). A basin box that
-// reaches more than kMaxBasinOverhang past its sink's or bathtub's is cut to that box.
+// A basin's metadata box may reach far beyond its sink or bathtub (one reaches from the
+// world's origin across the room). A basin box that reaches more than kMaxBasinOverhang
+// past its sink's or bathtub's is cut to that box.
 constexpr double kMaxBasinOverhang = 0.5;
 
 void clip_basins(std::vector<StaticObject>* objects) {
@@ -381,9 +379,9 @@ void clip_basins(std::vector<StaticObject>* objects) {
   }
 }
 
-// A cabinet or drawer under a sink stops below its basin: FloorPlan1's sink cabinet's box
-// reaches 0.12 m up into the basin, over what lies in it. It stops kBelowBasin under the
-// basin's bottom, so the two faces do not fight over the pixels.
+// A cabinet or drawer under a sink stops below its basin, whose box it may reach up into
+// (over what lies in the basin). It stops kBelowBasin under the basin's bottom, so the two
+// faces do not fight over the pixels.
 constexpr double kBelowBasin = 0.01;
 
 void clear_basins(std::vector<StaticObject>* objects) {
@@ -409,10 +407,10 @@ void clear_basins(std::vector<StaticObject>* objects) {
   }
 }
 
-// A loft bed's box reaches down to the floor over the desk and dresser standing under it
-// (FloorPlan318), and hid them and what stands on them. A bed box with furniture standing
-// under it (centred in its footprint, from the floor up to kLoftClearance below the bed's
-// top) starts above the tallest of them.
+// A loft bed's box reaches down to the floor over the furniture standing under it, hiding
+// it and what stands on it. A bed box with furniture standing under it (centred in its
+// footprint, from the floor up to kLoftClearance below the bed's top) starts above the
+// tallest of them.
 constexpr double kLoftClearance = 0.3;
 
 void raise_lofts(std::vector<StaticObject>* objects) {
@@ -443,10 +441,9 @@ void raise_lofts(std::vector<StaticObject>* objects) {
 
 // The edge a door turns on, along its front. Its pivot, the position its id gives, is its
 // hinge where it lies out at one side of the box (at least kHingeSide of the half width
-// from the centre: FloorPlan407's inner vanity doors opened over their neighbours; 200 of
-// 517 cabinets take this side). Else the agent stands clear of the door's swing: the
-// hinge is on the side of the front away from `toward`, where it stands to open it (left
-// of the front, seen from outside, if it stands centred).
+// from the centre; else paired doors open over their neighbours). Else the agent stands
+// clear of the door's swing: the hinge is on the side of the front away from `toward`,
+// where it stands to open it (left of the front, seen from outside, if it stands centred).
 constexpr double kHingeSide = 0.5;
 
 Vec3 door_hinge(const StaticObject& o, const Vec3& toward) {
@@ -466,9 +463,8 @@ Vec3 door_hinge(const StaticObject& o, const Vec3& toward) {
 // surface's box well below its top, and in no other object there (a drawer, a shelf),
 // rests on a lower surface. Where the bottoms of kMinLevelPoses distinct starts of the
 // scene's trajectories lie within kLevelSpread of each other, at least kMinBelowTop below
-// the top, a surface level lies kLevelGap under the lowest of them (FloorPlan310's desk:
-// 139 starts at 0.84 m under a box top at 1.77 m). `starts` are the starts' pivots with the height
-// of their box's bottom.
+// the top, a surface level lies kLevelGap under the lowest of them. `starts` are the
+// starts' pivots with the height of their box's bottom.
 constexpr int kMinLevelPoses = 10;
 constexpr double kMinBelowTop = 0.15;
 constexpr double kLevelSpread = 0.05;

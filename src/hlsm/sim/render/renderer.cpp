@@ -143,9 +143,8 @@ std::optional<double> distance_beyond(const OrientedBox& b, int along, double lo
 }
 
 // A fridge stands on the floor beside the counters: the floor before it is free up to
-// its front, though the cells just before it are not navigable (FloorPlan2's L-shaped
-// counter box reaches 0.26 m out in front of the fridge, and its slab hid the fridge's
-// lower shelves).
+// its front, though the cells just before it are not navigable (an L-shaped counter's box
+// may reach out in front of the fridge, and its slab would hide the fridge's shelves).
 constexpr double kFridgeFrontReach = 0.3;
 
 // How far beyond the edge [lo, hi] (along `along`, at `edge` on the other axis, facing
@@ -304,9 +303,9 @@ constexpr double kFaucetHeight = 0.6;
 constexpr double kFaucetWidth = 0.8;
 
 // ALFRED toggles no bathtub's faucet, so no recorded bbox shows one; a bathtub's spout is a
-// pipe from the wall, not the sink faucet's block: FloorPlan402's frame shows a cloth on the
-// bathtub's bottom through the faucet, beside the spout. Drawn kBathtubSpoutHeight high and
-// kBathtubSpoutWidth wide of the sink faucet's part (the cloth's mask IoU 0 -> 0.36).
+// pipe from the wall, not the sink faucet's block, and ALFRED's frames see the bathtub's
+// bottom beside it. Drawn kBathtubSpoutHeight high and kBathtubSpoutWidth wide of the sink
+// faucet's part.
 constexpr double kBathtubSpoutHeight = 0.5;
 constexpr double kBathtubSpoutWidth = 0.3;
 
@@ -335,7 +334,7 @@ OrientedBox faucet_spout(const OrientedBox& box, const Vec3& basin, bool bathtub
 
 // A television's box takes in its stand's foot, a desktop computer's its keyboard and
 // stand; the screen, what stands between the wall and the room, is a panel through the
-// box's middle, kTvPanel thick (FloorPlan316's desktop box hid a bowl behind the screen).
+// box's middle, kTvPanel thick (the whole box hides what stands behind the screen).
 constexpr double kTvPanel = 0.05;
 
 OrientedBox tv_panel(const OrientedBox& box) {
@@ -345,8 +344,8 @@ OrientedBox tv_panel(const OrientedBox& box) {
   return panel;
 }
 
-// A house plant's box takes in its leaves, which ALFRED's frames see through (FloorPlan216's
-// statue stands among them): it is drawn as its pot, the bottom kPotHeight of the box, and
+// A house plant's box takes in its leaves, which ALFRED's frames see through: it is drawn
+// as its pot, the bottom kPotHeight of the box, and
 // a stem kStemWidth of its width up to the top.
 constexpr double kPotHeight = 0.3;
 constexpr double kStemWidth = 0.15;
@@ -364,7 +363,7 @@ void add_house_plant(std::vector<Vertex>* out, const OrientedBox& box, std::int3
 }
 
 // A lamp's box takes in its shade, stem and base, and what lies beside its foot, under the
-// shade, shows in ALFRED's frames (FloorPlan311's pencil): it is drawn as a round base, the
+// shade, shows in ALFRED's frames: it is drawn as a round base, the
 // bottom kLampBaseHeight of the box and kLampBaseWidth of its width, a stem kStemWidth wide
 // and a round shade at the top. The shades' parts of the box, by type, are those whose
 // masks best match valid_seen's recorded ones (mask IoU: desk lamps 0.56 -> 0.67 over 16,
@@ -395,8 +394,7 @@ void add_lamp(std::vector<Vertex>* out, const OrientedBox& box, const LampShade&
 }
 
 // An open cabinet under a sink has no top: the sink's basin hangs into it, and ALFRED's
-// frames see past the basin down into it (FloorPlan4's plate, under a ladle, in the cabinet
-// under its sink; the sink itself is not drawn).
+// frames see past the basin down into it (the sink itself is not drawn).
 bool under_a_sink(const OrientedBox& box, const SlabCuts& cuts) {
   return std::any_of(cuts.sink_basins.begin(), cuts.sink_basins.end(), [&](const OrientedBox& b) {
     return footprints_overlap(box, b) && box.max_y() <= b.min_y() + 1e-3;
