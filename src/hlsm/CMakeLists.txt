@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(alfred)
 add_subdirectory(language)
+add_subdirectory(nn)
 add_subdirectory(env)
 add_subdirectory(sim)
 add_subdirectory(perception)
