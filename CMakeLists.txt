@@ -26,6 +26,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+# LibTorch (Debian's libtorch-dev, CPU): found here so its imported targets are visible to
+# every directory that links hlsm_nn, not only src/hlsm/nn.
+find_package(Torch REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

@@ -1,10 +1,5 @@
-# The neural networks (LibTorch, CPU): the BERT-style language encoder (docs/language.md).
-# Torch headers are included only by this library's sources and the headers that need them.
-find_package(Torch REQUIRED)
-add_library(hlsm_nn
-  bert_checkpoint.cpp
-  bert_config.cpp
-  bert_encoder.cpp
-)
-target_link_libraries(hlsm_nn PUBLIC hlsm_core hlsm_language ${TORCH_LIBRARIES})
-target_link_libraries(hlsm_nn PRIVATE nlohmann_json::nlohmann_json)
+#The neural networks(LibTorch, CPU) : the BERT - style language encoder(docs / language.md).
+#Torch headers are included only by this library's sources and the headers that need them.
+add_library(hlsm_nn bert_checkpoint.cpp bert_config.cpp bert_encoder.cpp)
+    target_link_libraries(hlsm_nn PUBLIC hlsm_core hlsm_language ${TORCH_LIBRARIES})
+        target_link_libraries(hlsm_nn PRIVATE nlohmann_json::nlohmann_json)
