@@ -14,3 +14,6 @@ target_link_libraries(hlsm_bench_interaction_mask PRIVATE hlsm_lowlevel benchmar
 
 add_executable(hlsm_bench_lowlevel lowlevel_bench.cpp)
 target_link_libraries(hlsm_bench_lowlevel PRIVATE hlsm_lowlevel benchmark::benchmark)
+
+add_executable(hlsm_bench_nn nn_bench.cpp)
+target_link_libraries(hlsm_bench_nn PRIVATE hlsm_nn benchmark::benchmark)

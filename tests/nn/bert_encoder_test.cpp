@@ -37,6 +37,16 @@ TEST_F(BertEncoderTest, OutputShapes) {
   EXPECT_EQ(head(out.hidden).sizes(), (std::vector<std::int64_t>{2, 5, 30}));
 }
 
+// Parameter counts (docs/language.md): bert-base-uncased's encoder without its pooler is
+// 108,891,648 (HuggingFace's 109,482,240 less the pooler's 590,592).
+TEST_F(BertEncoderTest, ParameterCounts) {
+  BertEncoder small(BertConfig::cpu_small());
+  EXPECT_EQ(parameter_count(*small), 3'688'448);
+  EXPECT_EQ(parameter_count(*small->embeddings), 529'408);
+  EXPECT_EQ(parameter_count(*BertMlmHead(small)), 68'304);  // the decoder is shared
+  EXPECT_EQ(parameter_count(*BertEncoder(BertConfig::bert_base())), 108'891'648);
+}
+
 TEST_F(BertEncoderTest, RefusesBadInputs) {
   BertEncoder encoder(tiny_bert_config());
   EXPECT_THROW(encoder(torch::zeros({2, 17}, torch::kLong)), Error);  // over 16 positions

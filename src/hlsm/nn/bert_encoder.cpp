@@ -180,6 +180,14 @@ torch::Tensor BertMlmHeadImpl::forward(const torch::Tensor& hidden) {
   return torch::matmul(transformed, decoder_weight_.t()) + bias;
 }
 
+std::int64_t parameter_count(const torch::nn::Module& module) {
+  std::int64_t count = 0;
+  for (const auto& param : module.parameters()) {
+    count += param.numel();
+  }
+  return count;
+}
+
 torch::Tensor masked_lm_loss(const torch::Tensor& logits, const torch::Tensor& labels) {
   return F::cross_entropy(logits.reshape({-1, logits.size(-1)}), labels.reshape({-1}),
                           F::CrossEntropyFuncOptions().ignore_index(kIgnoreLabel));

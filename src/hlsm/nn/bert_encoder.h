@@ -124,6 +124,9 @@ class BertMlmHeadImpl : public torch::nn::Module {
 };
 TORCH_MODULE(BertMlmHead);
 
+// The number of scalars in `module`'s parameters.
+std::int64_t parameter_count(const torch::nn::Module& module);
+
 // The label of a token the MLM loss ignores (HuggingFace's -100).
 inline constexpr std::int64_t kIgnoreLabel = -100;
 // Mean cross-entropy of logits [B, T, V] against labels [B, T], ignoring kIgnoreLabel.
