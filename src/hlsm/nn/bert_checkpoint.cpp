@@ -37,11 +37,11 @@ const SafeTensor& find_tensor(const SafeTensorsFile& file, const std::string& na
   }
   std::string tried;
   for (const auto& prefix : prefixes) {
-    tried += (tried.empty() ? "" : ", ") + prefix + name;
+    tried.append(tried.empty() ? "" : ", ").append(prefix).append(name);
   }
   throw DataError(
       file.file(), prefixes.front() + name,
-      "missing tensor (looked for " + tried + (legacy.empty() ? "" : ", and *.gamma/beta") + ")");
+      "missing tensor (looked for " + tried + (legacy.empty() ? "" : ", with gamma/beta") + ")");
 }
 
 // Checks every parameter of `module` against `file`, then copies them all.
