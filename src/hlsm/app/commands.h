@@ -7,7 +7,7 @@ class App;
 
 namespace hlsm {
 
-// `hlsm data stats` and `hlsm data check`.
+// `hlsm data stats`, `hlsm data check` and `hlsm data subgoals`.
 void add_data_commands(CLI::App& app);
 
 // `hlsm sim build`, `hlsm sim replay`, `hlsm sim state`.

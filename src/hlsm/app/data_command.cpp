@@ -1,7 +1,10 @@
-// `hlsm data stats` and `hlsm data check`.
+// `hlsm data stats`, `hlsm data check` and `hlsm data subgoals`.
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,8 @@
 #include "hlsm/core/error.h"
 #include "hlsm/core/paths.h"
 #include "hlsm/core/progress.h"
+#include "hlsm/learning/subgoal_dataset.h"
+#include "hlsm/sim/assets/scene_library.h"
 
 namespace hlsm {
 
@@ -108,6 +113,95 @@ void print_stats(const std::vector<SplitStats>& all) {
   }
 }
 
+struct SubgoalOptions {
+  std::string data;
+  std::string cache;
+  std::size_t limit = 0;
+  bool force = false;
+  int show = 3;
+};
+
+void print_subgoal_example(const SubgoalExample& e) {
+  std::string history;
+  for (std::size_t i = 0; i < e.history_types.size(); ++i) {
+    history += (i > 0 ? ", " : "") + std::string(subgoal_type_name(e.history_types[i]));
+    if (e.history_classes[i] >= 0) {
+      history += " " + std::string(class_name(e.history_classes[i]));
+    }
+  }
+  std::printf(
+      "  %s #%d (step %d): %s %s | inventory %s | map %zu voxels, %zu class values | "
+      "mask %zu voxels | history [%s]\n",
+      e.trajectory.c_str(), e.subgoal_index, e.low_action,
+      std::string(subgoal_type_name(e.type)).c_str(),
+      e.argument_class >= 0 ? std::string(class_name(e.argument_class)).c_str() : "-",
+      e.inventory_class >= 0 ? std::string(class_name(e.inventory_class)).c_str() : "-",
+      e.map.voxels.size(), e.map.values.size(), e.argument_voxels.size(), history.c_str());
+}
+
+// Builds (or reads) the subgoal dataset and prints what it holds.
+void run_data_subgoals(const SubgoalOptions& o) {
+  const auto shared = alfred_directory(o.data).parent_path();
+  std::unique_ptr<ProgressBar> bar;
+  const CachedSubgoalDataset cached = load_or_build_subgoal_dataset(
+      shared, cache_directory(o.cache), o.limit, o.force, [&](std::size_t done, std::size_t n) {
+        if (!bar) {
+          bar = std::make_unique<ProgressBar>("subgoal dataset", n);
+        }
+        bar->update(done);
+      });
+  bar.reset();
+  const SubgoalDataset& d = cached.dataset;
+  const auto bytes = std::filesystem::file_size(cached.path);
+  std::array<int, kNumSubgoalTypes> by_type{};
+  std::size_t masked = 0;
+  std::size_t interactions = 0;
+  for (const SubgoalExample& e : d.examples) {
+    ++by_type[static_cast<int>(e.type)];
+    if (e.type != SubgoalType::kStop) {
+      ++interactions;
+      masked += e.argument_voxels.empty() ? 0 : 1;
+    }
+  }
+  for (int i = 0; i < std::min<int>(o.show, static_cast<int>(d.examples.size())); ++i) {
+    print_subgoal_example(d.examples[i]);
+  }
+  std::printf(
+      "subgoal dataset %s (%s): %zu trajectories (%zu skipped, a failed action), %s "
+      "examples\n",
+      cached.path.string().c_str(), cached.built ? "built" : "read from the cache", d.trajectories,
+      d.skipped, with_commas(static_cast<long long>(d.examples.size())).c_str());
+  for (int t = 0; t < kNumSubgoalTypes; ++t) {
+    if (by_type[t] > 0) {
+      std::printf("  %-10s %s\n",
+                  std::string(subgoal_type_name(static_cast<SubgoalType>(t))).c_str(),
+                  with_commas(by_type[t]).c_str());
+    }
+  }
+  const std::size_t kept = d.trajectories - d.skipped;
+  std::printf(
+      "argument mask non-empty for %zu of %zu interactions; file %s bytes (%.0f per "
+      "example)\n",
+      masked, interactions, with_commas(static_cast<long long>(bytes)).c_str(),
+      d.examples.empty() ? 0.0 : static_cast<double>(bytes) / d.examples.size());
+  if (cached.built) {
+    std::printf("built in %.1f s (%.3f s per trajectory, %zu kept)\n", cached.build_seconds,
+                d.trajectories > 0 ? cached.build_seconds / d.trajectories : 0.0, kept);
+  }
+}
+
+void add_subgoal_command(CLI::App* data) {
+  auto o = std::make_shared<SubgoalOptions>();
+  CLI::App* sub = data->add_subcommand(
+      "subgoals", "Build (or read) the subgoal dataset of train's expert replays");
+  sub->add_option("--data", o->data, "ALFRED data directory, or the shared directory above it");
+  sub->add_option("--cache", o->cache, "Cache directory (scenes and datasets)");
+  sub->add_option("--limit", o->limit, "Only the first N train trajectories");
+  sub->add_flag("--force", o->force, "Rebuild even if the cached file is current");
+  sub->add_option("--show", o->show, "Print the first N examples")->capture_default_str();
+  sub->callback([o] { run_data_subgoals(*o); });
+}
+
 }  // namespace
 
 void add_data_commands(CLI::App& app) {
@@ -164,6 +258,8 @@ void add_data_commands(CLI::App& app) {
     }
     std::printf("no problems found\n");
   });
+
+  add_subgoal_command(data);
 }
 
 }  // namespace hlsm

@@ -20,6 +20,7 @@
 #include "hlsm/core/paths.h"
 #include "hlsm/core/png_image.h"
 #include "hlsm/core/progress.h"
+#include "hlsm/learning/oracle_replay.h"
 #include "hlsm/mapping/map_images.h"
 #include "hlsm/mapping/object_voxels.h"
 #include "hlsm/mapping/pose_tracker.h"
@@ -55,29 +56,19 @@ struct MapReplayStats {
 
 void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer,
                 MapReplayStats* stats, VoxelMap* out_map, std::vector<std::uint8_t>* strip) {
-  World world = make_episode_world(asset, t);
-  const AgentState& start = world.agent();
-  const MapFrame frame(start.x, start.y, start.z, start.rotation);
-  PoseTracker tracker(world.agent().horizon);
-  VoxelMap& map = *out_map;
-  // HLSM's data collection: a 360 degree turn, then the expert's actions.
-  std::vector<Action> actions(4, Action::navigation(ActionType::kRotateLeft));
-  for (const LowAction& low : t.low_actions) {
-    actions.push_back(expert_action(low));
-  }
+  OracleMapReplay replay(asset, t, renderer, out_map);
+  const World& world = replay.world();
+  const MapFrame& frame = replay.frame();
+  const VoxelMap& map = *out_map;
   int frames = 0;
   auto observe = [&] {
-    const RenderedFrame f = renderer->render(world);
-    const Percept percept =
-        Percept::from_labels(f.depth, frame_classes(world, f), f.width, f.height);
-    const auto start = std::chrono::steady_clock::now();
-    map.update(percept, tracker.camera());
-    stats->update_seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double before = replay.update_seconds();
+    replay.observe();
+    stats->update_seconds += replay.update_seconds() - before;
     // Every 5th frame into the strip, at most 16 rows.
     if (strip != nullptr && frames % 5 == 0 &&
         strip->size() < std::size_t{16} * kStripWidth * 300 * 3) {
-      const auto row = frame_strip_row(f.rgb, percept, map);
+      const auto row = frame_strip_row(replay.last_frame().rgb, replay.last_percept(), map);
       strip->insert(strip->end(), row.begin(), row.end());
     }
     ++frames;
@@ -85,6 +76,7 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
     // Dead reckoning against the truth.
     const AgentState& a = world.agent();
     const Vec3 truth = frame.to_map(Vec3(a.x, a.y, a.z));
+    const PoseTracker& tracker = replay.tracker();
     const CameraPose pose = tracker.camera();
     const double position =
         std::hypot(truth.x() - pose.position.x(), truth.y() - pose.position.y());
@@ -95,9 +87,8 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
     stats->pose_error_max = std::max(stats->pose_error_max, position + yaw + pitch);
   };
   observe();
-  for (std::size_t k = 0; k < actions.size(); ++k) {
-    const Action& action = actions[k];
-    const int step = static_cast<int>(k) - 4;  // index into low_actions (after the 4 turns)
+  for (std::size_t k = 0; k < replay.size(); ++k) {
+    const Action& action = replay.action(k);
     if (is_interaction(action.type)) {
       const int target = world.resolve(action.object_id);
       ++stats->interactions;
@@ -110,12 +101,12 @@ void replay_one(const SceneAsset& asset, const Trajectory& t, Renderer* renderer
         ++stats->recalled;
         ++by_type[1];
       } else {
-        stats->missed.push_back(t.split_key + " step " + std::to_string(step) + ": " +
+        stats->missed.push_back(t.split_key + " step " +
+                                std::to_string(OracleMapReplay::low_action(k)) + ": " +
                                 std::string(action_name(action.type)) + " " + action.object_id);
       }
     }
-    const StepResult r = world.step(action);
-    tracker.update(action.type, r.success);
+    replay.step(k);
     observe();
   }
 }

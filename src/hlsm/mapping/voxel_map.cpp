@@ -42,6 +42,18 @@ VoxelMap::VoxelMap()
       has_data_(kNumVoxels, 0),
       slot_(kNumVoxels, -1) {}
 
+void VoxelMap::set_voxel(int index, const float* values, float occupancy, bool observed) {
+  float* data = &data_[static_cast<std::size_t>(index) * kNumClasses];
+  if (values != nullptr) {
+    std::memcpy(data, values, kNumClasses * sizeof(float));
+  } else {
+    std::memset(data, 0, kNumClasses * sizeof(float));
+  }
+  has_data_[index] = values != nullptr ? 1 : 0;
+  occupancy_[index] = occupancy;
+  observed_[index] = observed ? 1 : 0;
+}
+
 bool VoxelMap::voxel_of(const Vec3& p, int* x, int* y, int* z) {
   *x = static_cast<int>(std::floor((p.x() - kMapOriginX) / kVoxelSize));
   *y = static_cast<int>(std::floor((p.y() - kMapOriginY) / kVoxelSize));

@@ -70,6 +70,9 @@ class VoxelMap {
   }
   bool observed(int x, int y, int z) const { return observed_[index(x, y, z)] != 0; }
   float occupancy(int x, int y, int z) const { return occupancy_[index(x, y, z)]; }
+  // Sets one voxel's state (a map restored from a dataset): its kNumClasses class values
+  // (nullptr: all zero), occupancy and observed flag.
+  void set_voxel(int index, const float* values, float occupancy, bool observed);
 
   // The 7 affordance channels over the 61x61 floor plan ([channel][x][y]): observed,
   // obstacle, pickable, receptacle, togglable, openable, ground.

@@ -1,0 +1,274 @@
+// The subgoal dataset's file: little-endian, bounds-checked on reading.
+//   header:  "HLSMSGDS", u32 format version, str stamp, u64 limit, u64 trajectories,
+//            u64 skipped, u64 example count
+//   example: str trajectory, u16 subgoal index, i32 low action, u8 type, i16 argument
+//            class, i16 inventory class, u16 history length + (u8 type, i16 class) each,
+//            map, u32 mask voxels + u16 index each
+//   map:     u32 voxels + (u16 index, u8 occupied, u8 classes + (u8 class, f32 value)
+//            each) each, u32 observed runs + u16 length each
+//   str:     u16 length + bytes
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "hlsm/core/error.h"
+#include "hlsm/core/paths.h"
+#include "hlsm/learning/subgoal_dataset.h"
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the file is written as in memory");
+
+namespace hlsm {
+
+namespace {
+
+constexpr char kMagic[8] = {'H', 'L', 'S', 'M', 'S', 'G', 'D', 'S'};
+
+class Writer {
+ public:
+  template <typename T>
+  void put(T value) {
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    out_.append(bytes, sizeof(T));
+  }
+  void put_string(const std::string& s) {
+    put(static_cast<std::uint16_t>(s.size()));
+    out_ += s;
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::string file) : bytes_(bytes), file_(std::move(file)) {}
+
+  template <typename T>
+  T get(const std::string& field) {
+    need(sizeof(T), field);
+    T value;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  std::string get_string(const std::string& field) {
+    const auto n = get<std::uint16_t>(field);
+    need(n, field);
+    std::string s = bytes_.substr(at_, n);
+    at_ += n;
+    return s;
+  }
+  // A count of items of at least `item_bytes` each, checked against what is left.
+  std::size_t get_count32(const std::string& field, std::size_t item_bytes) {
+    const auto n = get<std::uint32_t>(field);
+    need(static_cast<std::size_t>(n) * item_bytes, field);
+    return n;
+  }
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw DataError(file_, field, problem);
+  }
+  bool done() const { return at_ == bytes_.size(); }
+
+ private:
+  void need(std::size_t n, const std::string& field) const {
+    if (bytes_.size() - at_ < n) {
+      fail(field, "truncated: " + std::to_string(n) + " bytes needed at offset " +
+                      std::to_string(at_) + ", " + std::to_string(bytes_.size() - at_) + " left");
+    }
+  }
+
+  const std::string& bytes_;
+  std::string file_;
+  std::size_t at_ = 0;
+};
+
+void put_map(const SparseVoxelMap& m, Writer* w) {
+  w->put(static_cast<std::uint32_t>(m.voxels.size()));
+  for (std::size_t i = 0; i < m.voxels.size(); ++i) {
+    w->put(m.voxels[i]);
+    w->put(m.occupied[i]);
+    w->put(static_cast<std::uint8_t>(m.offsets[i + 1] - m.offsets[i]));
+    for (std::uint32_t k = m.offsets[i]; k < m.offsets[i + 1]; ++k) {
+      w->put(m.classes[k]);
+      w->put(m.values[k]);
+    }
+  }
+  w->put(static_cast<std::uint32_t>(m.observed_runs.size()));
+  for (const std::uint16_t run : m.observed_runs) {
+    w->put(run);
+  }
+}
+
+void put_example(const SubgoalExample& e, Writer* w) {
+  w->put_string(e.trajectory);
+  w->put(static_cast<std::uint16_t>(e.subgoal_index));
+  w->put(static_cast<std::int32_t>(e.low_action));
+  w->put(static_cast<std::uint8_t>(e.type));
+  w->put(static_cast<std::int16_t>(e.argument_class));
+  w->put(static_cast<std::int16_t>(e.inventory_class));
+  w->put(static_cast<std::uint16_t>(e.history_types.size()));
+  for (std::size_t i = 0; i < e.history_types.size(); ++i) {
+    w->put(static_cast<std::uint8_t>(e.history_types[i]));
+    w->put(static_cast<std::int16_t>(e.history_classes[i]));
+  }
+  put_map(e.map, w);
+  w->put(static_cast<std::uint32_t>(e.argument_voxels.size()));
+  for (const std::uint16_t v : e.argument_voxels) {
+    w->put(v);
+  }
+}
+
+// A voxel index, ascending after `previous` (-1: the first).
+std::uint16_t get_voxel(Reader* r, const std::string& field, int previous) {
+  const auto v = r->get<std::uint16_t>(field);
+  if (v >= kNumVoxels || static_cast<int>(v) <= previous) {
+    r->fail(field, "voxel index " + std::to_string(v) + " out of range or not ascending");
+  }
+  return v;
+}
+
+SparseVoxelMap get_map(Reader* r, const std::string& field) {
+  SparseVoxelMap m;
+  const std::size_t n = r->get_count32(field + ".voxels", 4);
+  m.offsets.push_back(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string at = field + ".voxels[" + std::to_string(i) + "]";
+    m.voxels.push_back(get_voxel(r, at + ".index", i > 0 ? m.voxels.back() : -1));
+    m.occupied.push_back(r->get<std::uint8_t>(at + ".occupied"));
+    const auto classes = r->get<std::uint8_t>(at + ".classes");
+    for (int k = 0; k < classes; ++k) {
+      const auto c = r->get<std::uint8_t>(at + ".class");
+      if (c >= kNumClasses || (k > 0 && c <= m.classes.back())) {
+        r->fail(at + ".class", "class " + std::to_string(c) + " out of range or not ascending");
+      }
+      m.classes.push_back(c);
+      m.values.push_back(r->get<float>(at + ".value"));
+    }
+    m.offsets.push_back(static_cast<std::uint32_t>(m.classes.size()));
+  }
+  const std::size_t runs = r->get_count32(field + ".observed_runs", 2);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < runs; ++i) {
+    m.observed_runs.push_back(r->get<std::uint16_t>(field + ".observed_runs"));
+    total += m.observed_runs.back();
+  }
+  if (total != kNumVoxels) {
+    r->fail(field + ".observed_runs",
+            "runs cover " + std::to_string(total) + " voxels, not " + std::to_string(kNumVoxels));
+  }
+  return m;
+}
+
+SubgoalType get_type(Reader* r, const std::string& field) {
+  const auto t = r->get<std::uint8_t>(field);
+  if (t >= kNumSubgoalTypes) {
+    r->fail(field, "subgoal type " + std::to_string(t) + " out of range");
+  }
+  return static_cast<SubgoalType>(t);
+}
+
+int get_class(Reader* r, const std::string& field) {
+  const auto c = r->get<std::int16_t>(field);
+  if (c < -1 || c >= kNumClasses) {
+    r->fail(field, "class " + std::to_string(c) + " out of range");
+  }
+  return c;
+}
+
+SubgoalExample get_example(Reader* r, const std::string& field) {
+  SubgoalExample e;
+  e.trajectory = r->get_string(field + ".trajectory");
+  e.subgoal_index = r->get<std::uint16_t>(field + ".subgoal_index");
+  e.low_action = r->get<std::int32_t>(field + ".low_action");
+  e.type = get_type(r, field + ".type");
+  e.argument_class = get_class(r, field + ".argument_class");
+  e.inventory_class = get_class(r, field + ".inventory_class");
+  const auto history = r->get<std::uint16_t>(field + ".history");
+  for (int i = 0; i < history; ++i) {
+    e.history_types.push_back(get_type(r, field + ".history.type"));
+    e.history_classes.push_back(get_class(r, field + ".history.class"));
+  }
+  e.map = get_map(r, field + ".map");
+  const std::size_t mask = r->get_count32(field + ".argument_voxels", 2);
+  for (std::size_t i = 0; i < mask; ++i) {
+    e.argument_voxels.push_back(
+        get_voxel(r, field + ".argument_voxels", i > 0 ? e.argument_voxels.back() : -1));
+  }
+  return e;
+}
+
+}  // namespace
+
+std::string encode_subgoal_dataset(const SubgoalDataset& dataset) {
+  Writer w;
+  for (const char c : kMagic) {
+    w.put(c);
+  }
+  w.put(static_cast<std::uint32_t>(kSubgoalFileFormat));
+  w.put_string(dataset.stamp);
+  w.put(static_cast<std::uint64_t>(dataset.limit));
+  w.put(static_cast<std::uint64_t>(dataset.trajectories));
+  w.put(static_cast<std::uint64_t>(dataset.skipped));
+  w.put(static_cast<std::uint64_t>(dataset.examples.size()));
+  for (const SubgoalExample& e : dataset.examples) {
+    put_example(e, &w);
+  }
+  return w.take();
+}
+
+SubgoalDataset decode_subgoal_dataset(const std::string& bytes, const std::string& file,
+                                      const std::string& expected_stamp) {
+  Reader r(bytes, file);
+  for (const char c : kMagic) {
+    if (r.get<char>("magic") != c) {
+      r.fail("magic", "not a subgoal dataset (no HLSMSGDS magic)");
+    }
+  }
+  const auto format = r.get<std::uint32_t>("format_version");
+  if (format != kSubgoalFileFormat) {
+    r.fail("format_version", "format " + std::to_string(format) + ", this build reads " +
+                                 std::to_string(kSubgoalFileFormat));
+  }
+  SubgoalDataset d;
+  d.stamp = r.get_string("stamp");
+  if (!expected_stamp.empty() && d.stamp != expected_stamp) {
+    r.fail("stamp", "stale: built for inputs " + d.stamp + ", the inputs now are " +
+                        expected_stamp + " (rebuild it)");
+  }
+  d.limit = r.get<std::uint64_t>("limit");
+  d.trajectories = r.get<std::uint64_t>("trajectories");
+  d.skipped = r.get<std::uint64_t>("skipped");
+  const auto n = r.get<std::uint64_t>("examples");
+  if (n > bytes.size()) {
+    r.fail("examples", "count " + std::to_string(n) + " exceeds the file's size");
+  }
+  d.examples.reserve(n);
+  for (std::uint64_t i = 0; i < n; ++i) {
+    d.examples.push_back(get_example(&r, "examples[" + std::to_string(i) + "]"));
+  }
+  if (!r.done()) {
+    r.fail("examples", "trailing bytes after the last example");
+  }
+  return d;
+}
+
+void write_subgoal_dataset(const std::filesystem::path& path, const SubgoalDataset& dataset) {
+  std::filesystem::create_directories(path.parent_path());
+  write_file_atomically(path, encode_subgoal_dataset(dataset));
+}
+
+SubgoalDataset read_subgoal_dataset(const std::filesystem::path& path,
+                                    const std::string& expected_stamp) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw DataError(path.string(), "", "cannot open the subgoal dataset");
+  }
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return decode_subgoal_dataset(bytes.str(), path.string(), expected_stamp);
+}
+
+}  // namespace hlsm
