@@ -151,6 +151,9 @@ void run_data_subgoals(const SubgoalOptions& o) {
         bar->update(done);
       });
   bar.reset();
+  if (!cached.rebuild_reason.empty()) {
+    std::printf("rebuilt the cached file: %s\n", cached.rebuild_reason.c_str());
+  }
   const SubgoalDataset& d = cached.dataset;
   const auto bytes = std::filesystem::file_size(cached.path);
   std::array<int, kNumSubgoalTypes> by_type{};

@@ -6,4 +6,5 @@ add_library(hlsm_learning
   subgoal_dataset_file.cpp
   subgoal_example.cpp
 )
-target_link_libraries(hlsm_learning PUBLIC hlsm_mapping hlsm_sim hlsm_alfred)
+find_package(ZLIB REQUIRED)
+target_link_libraries(hlsm_learning PUBLIC hlsm_mapping hlsm_sim hlsm_alfred PRIVATE ZLIB::ZLIB)

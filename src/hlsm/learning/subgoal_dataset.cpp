@@ -141,8 +141,12 @@ CachedSubgoalDataset load_or_build_subgoal_dataset(const fs::path& shared_dir,
   out.path = subgoal_dataset_path(cache_dir, stamp, limit);
   std::error_code ec;
   if (!force && fs::is_regular_file(out.path, ec)) {
-    out.dataset = read_subgoal_dataset(out.path, stamp);
-    return out;
+    try {
+      out.dataset = read_subgoal_dataset(out.path, stamp);
+      return out;
+    } catch (const DataError& e) {
+      out.rebuild_reason = e.what();  // another format or a damaged file: rebuilt below
+    }
   }
   const auto start = std::chrono::steady_clock::now();
   const SceneLibrary library = SceneLibrary::open(shared_dir, cache_dir);

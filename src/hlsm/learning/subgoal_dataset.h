@@ -21,7 +21,7 @@ namespace hlsm {
 // The version of what the dataset's code collects: bump it when that changes.
 inline constexpr int kSubgoalDatasetVersion = 1;
 // The version of the file's layout (subgoal_dataset_file.cpp).
-inline constexpr int kSubgoalFileFormat = 1;
+inline constexpr int kSubgoalFileFormat = 2;
 
 struct SubgoalDataset {
   std::string stamp;
@@ -51,8 +51,8 @@ SubgoalDataset build_subgoal_dataset(const SceneLibrary& library, const AlfredDa
                                      Renderer* renderer, const std::string& stamp,
                                      const DatasetProgress& progress = {});
 
-// The file format: "HLSMSGDS", format version, stamp, counts, then the examples
-// (little-endian; docs/learning.md).
+// The file format: "HLSMSGDS", format version, stamp, counts, then the examples, one
+// zlib-compressed chunk per trajectory (little-endian; docs/learning.md).
 std::string encode_subgoal_dataset(const SubgoalDataset& dataset);
 // Throws DataError(file, field, ...) for a malformed file or another stamp than
 // `expected_stamp` (empty: any).
@@ -67,10 +67,12 @@ struct CachedSubgoalDataset {
   std::filesystem::path path;
   bool built = false;          // false: read from the cache
   double build_seconds = 0.0;  // replaying and writing (0 when read)
+  std::string rebuild_reason;  // why a cached file was not read (empty: none was refused)
 };
 
-// The cached dataset for the data in `shared_dir`, built (and written) when absent, stale
-// or `force`d.
+// The cached dataset for the data in `shared_dir`, built (and written) when absent,
+// unreadable (another format, damaged) or `force`d; changed inputs give another stamp,
+// hence another file.
 CachedSubgoalDataset load_or_build_subgoal_dataset(const std::filesystem::path& shared_dir,
                                                    const std::filesystem::path& cache_dir,
                                                    std::size_t limit, bool force,

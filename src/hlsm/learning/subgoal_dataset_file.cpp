@@ -1,6 +1,8 @@
 // The subgoal dataset's file: little-endian, bounds-checked on reading.
 //   header:  "HLSMSGDS", u32 format version, str stamp, u64 limit, u64 trajectories,
-//            u64 skipped, u64 example count
+//            u64 skipped, u64 example count, u64 chunk count
+//   chunk:   one trajectory's examples, zlib-compressed (its maps differ little from one
+//            subgoal to the next): u32 examples, u32 raw bytes, u32 compressed bytes, data
 //   example: str trajectory, u16 subgoal index, i32 low action, u8 type, i16 argument
 //            class, i16 inventory class, u16 history length + (u8 type, i16 class) each,
 //            map, u32 mask voxels + u16 index each
@@ -11,6 +13,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include <zlib.h>
 
 #include "hlsm/core/error.h"
 #include "hlsm/core/paths.h"
@@ -53,6 +57,12 @@ class Reader {
     std::memcpy(&value, bytes_.data() + at_, sizeof(T));
     at_ += sizeof(T);
     return value;
+  }
+  std::string get_bytes(std::size_t n, const std::string& field) {
+    need(n, field);
+    std::string s = bytes_.substr(at_, n);
+    at_ += n;
+    return s;
   }
   std::string get_string(const std::string& field) {
     const auto n = get<std::uint16_t>(field);
@@ -200,9 +210,51 @@ SubgoalExample get_example(Reader* r, const std::string& field) {
   return e;
 }
 
+std::string compress_chunk(const std::string& raw) {
+  uLongf size = compressBound(raw.size());
+  std::string out(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size,
+                reinterpret_cast<const Bytef*>(raw.data()), raw.size(), 6) != Z_OK) {
+    throw Error("zlib failed to compress a subgoal dataset chunk");
+  }
+  out.resize(size);
+  return out;
+}
+
+// The next chunk's examples, decompressed and decoded, appended to `out`.
+void get_chunk(Reader* r, const std::string& file, std::vector<SubgoalExample>* out) {
+  const std::string field = "examples[" + std::to_string(out->size()) + "]";
+  const auto n = r->get<std::uint32_t>(field + ".chunk.examples");
+  const auto raw_size = r->get<std::uint32_t>(field + ".chunk.raw_bytes");
+  const auto size = r->get<std::uint32_t>(field + ".chunk.compressed_bytes");
+  const std::string compressed = r->get_bytes(size, field + ".chunk.data");
+  std::string raw(raw_size, '\0');
+  uLongf got = raw_size;
+  if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &got,
+                 reinterpret_cast<const Bytef*>(compressed.data()), size) != Z_OK ||
+      got != raw_size) {
+    r->fail(field + ".chunk.data", "corrupt zlib data");
+  }
+  Reader chunk(raw, file);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    out->push_back(get_example(&chunk, "examples[" + std::to_string(out->size()) + "]"));
+  }
+  if (!chunk.done()) {
+    chunk.fail(field + ".chunk", "trailing bytes after the chunk's last example");
+  }
+}
+
 }  // namespace
 
 std::string encode_subgoal_dataset(const SubgoalDataset& dataset) {
+  // One chunk per run of examples of the same trajectory.
+  std::vector<std::pair<std::size_t, std::size_t>> chunks;
+  for (std::size_t i = 0; i < dataset.examples.size(); ++i) {
+    if (i == 0 || dataset.examples[i].trajectory != dataset.examples[i - 1].trajectory) {
+      chunks.emplace_back(i, i);
+    }
+    chunks.back().second = i + 1;
+  }
   Writer w;
   for (const char c : kMagic) {
     w.put(c);
@@ -213,10 +265,23 @@ std::string encode_subgoal_dataset(const SubgoalDataset& dataset) {
   w.put(static_cast<std::uint64_t>(dataset.trajectories));
   w.put(static_cast<std::uint64_t>(dataset.skipped));
   w.put(static_cast<std::uint64_t>(dataset.examples.size()));
-  for (const SubgoalExample& e : dataset.examples) {
-    put_example(e, &w);
+  w.put(static_cast<std::uint64_t>(chunks.size()));
+  std::string out = w.take();
+  for (const auto& [begin, end] : chunks) {
+    Writer chunk;
+    for (std::size_t i = begin; i < end; ++i) {
+      put_example(dataset.examples[i], &chunk);
+    }
+    const std::string raw = chunk.take();
+    const std::string compressed = compress_chunk(raw);
+    Writer head;
+    head.put(static_cast<std::uint32_t>(end - begin));
+    head.put(static_cast<std::uint32_t>(raw.size()));
+    head.put(static_cast<std::uint32_t>(compressed.size()));
+    out += head.take();
+    out += compressed;
   }
-  return w.take();
+  return out;
 }
 
 SubgoalDataset decode_subgoal_dataset(const std::string& bytes, const std::string& file,
@@ -242,15 +307,19 @@ SubgoalDataset decode_subgoal_dataset(const std::string& bytes, const std::strin
   d.trajectories = r.get<std::uint64_t>("trajectories");
   d.skipped = r.get<std::uint64_t>("skipped");
   const auto n = r.get<std::uint64_t>("examples");
-  if (n > bytes.size()) {
-    r.fail("examples", "count " + std::to_string(n) + " exceeds the file's size");
+  const auto chunks = r.get<std::uint64_t>("chunks");
+  if (chunks > bytes.size()) {
+    r.fail("chunks", "count " + std::to_string(chunks) + " exceeds the file's size");
   }
-  d.examples.reserve(n);
-  for (std::uint64_t i = 0; i < n; ++i) {
-    d.examples.push_back(get_example(&r, "examples[" + std::to_string(i) + "]"));
+  for (std::uint64_t i = 0; i < chunks; ++i) {
+    get_chunk(&r, file, &d.examples);
+  }
+  if (d.examples.size() != n) {
+    r.fail("examples", "the header counts " + std::to_string(n) + " examples, the chunks hold " +
+                           std::to_string(d.examples.size()));
   }
   if (!r.done()) {
-    r.fail("examples", "trailing bytes after the last example");
+    r.fail("chunks", "trailing bytes after the last chunk");
   }
   return d;
 }
