@@ -41,7 +41,7 @@ void OracleMapReplay::observe() {
 }
 
 StepResult OracleMapReplay::step(std::size_t k) {
-  const StepResult r = world_.step(actions_[k]);
+  StepResult r = world_.step(actions_[k]);
   tracker_.update(actions_[k].type, r.success);
   return r;
 }

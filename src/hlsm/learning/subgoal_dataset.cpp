@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "hlsm/alfred/trajectory_reader.h"
 #include "hlsm/core/error.h"
@@ -80,7 +81,7 @@ bool collect_subgoal_examples(const SceneAsset& asset, const Trajectory& traject
     if (is_interaction(action.type)) {
       next.low_action = OracleMapReplay::low_action(k);
       fill_target(replay, map, action, &next);
-      examples.push_back(std::move(next));
+      examples.push_back(std::exchange(next, SubgoalExample()));
       segment_started = false;
     }
     if (!replay.step(k).success) {
