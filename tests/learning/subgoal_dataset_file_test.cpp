@@ -37,7 +37,7 @@ SubgoalDataset sample_dataset() {
   const SparseVoxelMap map = SparseVoxelMap::capture(sample_map());
   for (int i = 0; i < 3; ++i) {
     SubgoalExample e;
-    e.trajectory = "pick_x/trial_1";
+    e.trajectory = i < 2 ? "pick_x/trial_1" : "pick_y/trial_2";
     e.subgoal_index = i;
     e.low_action = 10 + i;
     e.map = map;
@@ -94,6 +94,22 @@ TEST(SubgoalDatasetFile, RoundTripKeepsEveryExample) {
     EXPECT_TRUE(back.examples[i] == d.examples[i]) << i;
   }
   EXPECT_EQ(encode_subgoal_dataset(back), encode_subgoal_dataset(d));
+}
+
+TEST(SubgoalDatasetFile, StreamsOneTrajectoryAtATime) {
+  const SubgoalDataset d = sample_dataset();
+  SubgoalDatasetStream stream(encode_subgoal_dataset(d), "sg.bin", d.stamp);
+  EXPECT_EQ(stream.header().trajectories, 2u);
+  EXPECT_TRUE(stream.header().examples.empty());
+  std::vector<SubgoalExample> chunk;
+  ASSERT_TRUE(stream.next(&chunk));
+  ASSERT_EQ(chunk.size(), 2u);
+  EXPECT_TRUE(chunk[1] == d.examples[1]);
+  ASSERT_TRUE(stream.next(&chunk));
+  ASSERT_EQ(chunk.size(), 1u);
+  EXPECT_TRUE(chunk[0] == d.examples[2]);
+  EXPECT_FALSE(stream.next(&chunk));
+  EXPECT_TRUE(chunk.empty());
 }
 
 // The DataError decoding `bytes` throws (fails the test if none).

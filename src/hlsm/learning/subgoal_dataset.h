@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,31 @@ SubgoalDataset decode_subgoal_dataset(const std::string& bytes, const std::strin
 void write_subgoal_dataset(const std::filesystem::path& path, const SubgoalDataset& dataset);
 SubgoalDataset read_subgoal_dataset(const std::filesystem::path& path,
                                     const std::string& expected_stamp);
+
+// A dataset file read one trajectory's examples at a time: train's examples take about
+// 550 MB decoded, its file about 42 MB. Errors as decode_subgoal_dataset's.
+class SubgoalDatasetStream {
+ public:
+  SubgoalDatasetStream(std::string bytes, const std::string& file,
+                       const std::string& expected_stamp);
+  static SubgoalDatasetStream open(const std::filesystem::path& path,
+                                   const std::string& expected_stamp);
+  ~SubgoalDatasetStream();
+  SubgoalDatasetStream(SubgoalDatasetStream&&) noexcept;
+  SubgoalDatasetStream(const SubgoalDatasetStream&) = delete;
+  SubgoalDatasetStream& operator=(const SubgoalDatasetStream&) = delete;
+  SubgoalDatasetStream& operator=(SubgoalDatasetStream&&) = delete;
+
+  // The stamp and counts (no examples).
+  const SubgoalDataset& header() const;
+  // The next trajectory's examples into `out` (replacing what it held); false at the end,
+  // after checking the counts and that nothing follows.
+  bool next(std::vector<SubgoalExample>* out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 struct CachedSubgoalDataset {
   SubgoalDataset dataset;

@@ -12,6 +12,8 @@
 
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <memory>
 #include <sstream>
 
 #include <zlib.h>
@@ -222,8 +224,9 @@ std::string compress_chunk(const std::string& raw) {
 }
 
 // The next chunk's examples, decompressed and decoded, appended to `out`.
-void get_chunk(Reader* r, const std::string& file, std::vector<SubgoalExample>* out) {
-  const std::string field = "examples[" + std::to_string(out->size()) + "]";
+void get_chunk(Reader* r, const std::string& file, std::size_t first,
+               std::vector<SubgoalExample>* out) {
+  const std::string field = "examples[" + std::to_string(first) + "]";
   const auto n = r->get<std::uint32_t>(field + ".chunk.examples");
   const auto raw_size = r->get<std::uint32_t>(field + ".chunk.raw_bytes");
   const auto size = r->get<std::uint32_t>(field + ".chunk.compressed_bytes");
@@ -237,7 +240,7 @@ void get_chunk(Reader* r, const std::string& file, std::vector<SubgoalExample>* 
   }
   Reader chunk(raw, file);
   for (std::uint32_t i = 0; i < n; ++i) {
-    out->push_back(get_example(&chunk, "examples[" + std::to_string(out->size()) + "]"));
+    out->push_back(get_example(&chunk, "examples[" + std::to_string(first + i) + "]"));
   }
   if (!chunk.done()) {
     chunk.fail(field + ".chunk", "trailing bytes after the chunk's last example");
@@ -284,44 +287,115 @@ std::string encode_subgoal_dataset(const SubgoalDataset& dataset) {
   return out;
 }
 
-SubgoalDataset decode_subgoal_dataset(const std::string& bytes, const std::string& file,
-                                      const std::string& expected_stamp) {
-  Reader r(bytes, file);
+namespace {
+
+// The header into `d` (no examples); `examples` and `chunks` are the counts it announces.
+void get_header(Reader* r, std::size_t file_size, const std::string& expected_stamp,
+                SubgoalDataset* d, std::uint64_t* examples, std::uint64_t* chunks) {
   for (const char c : kMagic) {
-    if (r.get<char>("magic") != c) {
-      r.fail("magic", "not a subgoal dataset (no HLSMSGDS magic)");
+    if (r->get<char>("magic") != c) {
+      r->fail("magic", "not a subgoal dataset (no HLSMSGDS magic)");
     }
   }
-  const auto format = r.get<std::uint32_t>("format_version");
+  const auto format = r->get<std::uint32_t>("format_version");
   if (format != kSubgoalFileFormat) {
-    r.fail("format_version", "format " + std::to_string(format) + ", this build reads " +
-                                 std::to_string(kSubgoalFileFormat));
+    r->fail("format_version", "format " + std::to_string(format) + ", this build reads " +
+                                  std::to_string(kSubgoalFileFormat));
   }
-  SubgoalDataset d;
-  d.stamp = r.get_string("stamp");
-  if (!expected_stamp.empty() && d.stamp != expected_stamp) {
-    r.fail("stamp", "stale: built for inputs " + d.stamp + ", the inputs now are " +
-                        expected_stamp + " (rebuild it)");
+  d->stamp = r->get_string("stamp");
+  if (!expected_stamp.empty() && d->stamp != expected_stamp) {
+    r->fail("stamp", "stale: built for inputs " + d->stamp + ", the inputs now are " +
+                         expected_stamp + " (rebuild it)");
   }
-  d.limit = r.get<std::uint64_t>("limit");
-  d.trajectories = r.get<std::uint64_t>("trajectories");
-  d.skipped = r.get<std::uint64_t>("skipped");
-  const auto n = r.get<std::uint64_t>("examples");
-  const auto chunks = r.get<std::uint64_t>("chunks");
-  if (chunks > bytes.size()) {
-    r.fail("chunks", "count " + std::to_string(chunks) + " exceeds the file's size");
+  d->limit = r->get<std::uint64_t>("limit");
+  d->trajectories = r->get<std::uint64_t>("trajectories");
+  d->skipped = r->get<std::uint64_t>("skipped");
+  *examples = r->get<std::uint64_t>("examples");
+  *chunks = r->get<std::uint64_t>("chunks");
+  if (*chunks > file_size) {
+    r->fail("chunks", "count " + std::to_string(*chunks) + " exceeds the file's size");
   }
-  for (std::uint64_t i = 0; i < chunks; ++i) {
-    get_chunk(&r, file, &d.examples);
+}
+
+}  // namespace
+
+struct SubgoalDatasetStream::Impl {
+  std::unique_ptr<std::string> bytes;  // on the heap: the reader refers to it
+  std::string file;
+  std::unique_ptr<Reader> reader;
+  SubgoalDataset header;
+  std::uint64_t examples = 0;
+  std::uint64_t chunks = 0;
+  std::uint64_t chunks_read = 0;
+  std::size_t examples_read = 0;
+};
+
+SubgoalDatasetStream::SubgoalDatasetStream(std::string bytes, const std::string& file,
+                                           const std::string& expected_stamp)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->bytes = std::make_unique<std::string>(std::move(bytes));
+  impl_->file = file;
+  impl_->reader = std::make_unique<Reader>(*impl_->bytes, file);
+  get_header(impl_->reader.get(), impl_->bytes->size(), expected_stamp, &impl_->header,
+             &impl_->examples, &impl_->chunks);
+}
+
+SubgoalDatasetStream::~SubgoalDatasetStream() = default;
+SubgoalDatasetStream::SubgoalDatasetStream(SubgoalDatasetStream&&) noexcept = default;
+
+SubgoalDatasetStream SubgoalDatasetStream::open(const std::filesystem::path& path,
+                                                const std::string& expected_stamp) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw DataError(path.string(), "", "cannot open the subgoal dataset");
   }
-  if (d.examples.size() != n) {
-    r.fail("examples", "the header counts " + std::to_string(n) + " examples, the chunks hold " +
-                           std::to_string(d.examples.size()));
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return SubgoalDatasetStream(std::move(bytes).str(), path.string(), expected_stamp);
+}
+
+const SubgoalDataset& SubgoalDatasetStream::header() const {
+  return impl_->header;
+}
+
+bool SubgoalDatasetStream::next(std::vector<SubgoalExample>* out) {
+  out->clear();
+  Impl& s = *impl_;
+  if (s.chunks_read == s.chunks) {
+    if (s.examples_read != s.examples) {
+      s.reader->fail("examples", "the header counts " + std::to_string(s.examples) +
+                                     " examples, the chunks hold " +
+                                     std::to_string(s.examples_read));
+    }
+    if (!s.reader->done()) {
+      s.reader->fail("chunks", "trailing bytes after the last chunk");
+    }
+    return false;
   }
-  if (!r.done()) {
-    r.fail("chunks", "trailing bytes after the last chunk");
+  get_chunk(s.reader.get(), s.file, s.examples_read, out);
+  ++s.chunks_read;
+  s.examples_read += out->size();
+  return true;
+}
+
+namespace {
+
+SubgoalDataset read_all(SubgoalDatasetStream* stream) {
+  SubgoalDataset d = stream->header();
+  std::vector<SubgoalExample> chunk;
+  while (stream->next(&chunk)) {
+    d.examples.insert(d.examples.end(), std::make_move_iterator(chunk.begin()),
+                      std::make_move_iterator(chunk.end()));
   }
   return d;
+}
+
+}  // namespace
+
+SubgoalDataset decode_subgoal_dataset(const std::string& bytes, const std::string& file,
+                                      const std::string& expected_stamp) {
+  SubgoalDatasetStream stream(bytes, file, expected_stamp);
+  return read_all(&stream);
 }
 
 void write_subgoal_dataset(const std::filesystem::path& path, const SubgoalDataset& dataset) {
@@ -331,13 +405,8 @@ void write_subgoal_dataset(const std::filesystem::path& path, const SubgoalDatas
 
 SubgoalDataset read_subgoal_dataset(const std::filesystem::path& path,
                                     const std::string& expected_stamp) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw DataError(path.string(), "", "cannot open the subgoal dataset");
-  }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return decode_subgoal_dataset(bytes.str(), path.string(), expected_stamp);
+  SubgoalDatasetStream stream = SubgoalDatasetStream::open(path, expected_stamp);
+  return read_all(&stream);
 }
 
 }  // namespace hlsm
