@@ -64,7 +64,7 @@ SubgoalDataset read_subgoal_dataset(const std::filesystem::path& path,
                                     const std::string& expected_stamp);
 
 // A dataset file read one trajectory's examples at a time: train's examples take about
-// 550 MB decoded, its file about 42 MB. Errors as decode_subgoal_dataset's.
+// 600 MB decoded, its file about 42 MB. Errors as decode_subgoal_dataset's.
 class SubgoalDatasetStream {
  public:
   SubgoalDatasetStream(std::string bytes, const std::string& file,
