@@ -4,5 +4,6 @@ add_executable(hlsm
   sim_command.cpp
   map_command.cpp
   eval_command.cpp
+  train_command.cpp
 )
-target_link_libraries(hlsm PRIVATE hlsm_alfred hlsm_env hlsm_sim hlsm_mapping hlsm_learning hlsm_eval CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(hlsm PRIVATE hlsm_alfred hlsm_env hlsm_sim hlsm_mapping hlsm_learning hlsm_eval hlsm_training CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)

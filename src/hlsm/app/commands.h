@@ -19,4 +19,7 @@ void add_map_commands(CLI::App& app);
 // `hlsm eval`.
 void add_eval_commands(CLI::App& app);
 
+// `hlsm train language`.
+void add_train_commands(CLI::App& app);
+
 }  // namespace hlsm

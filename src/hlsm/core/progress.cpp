@@ -38,8 +38,8 @@ void ProgressBar::draw() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %zu/%zu %.1fs", label_.c_str(), bar.c_str(), done_, total_,
-               seconds);
+  std::fprintf(stderr, "\r%s [%s] %zu/%zu %.1fs%s%s", label_.c_str(), bar.c_str(), done_, total_,
+               seconds, status_.empty() ? "" : " ", status_.c_str());
   std::fflush(stderr);
 }
 

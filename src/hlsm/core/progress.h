@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstddef>
 #include <string>
+#include <utility>
 
 namespace hlsm {
 
@@ -17,12 +18,15 @@ class ProgressBar {
 
   // Sets the number of items done; redraws at most every 100 ms.
   void update(std::size_t done);
+  // Text drawn after the counts (a loss, a rate, an ETA), from the next redraw on.
+  void set_status(std::string status) { status_ = std::move(status); }
   void finish();
 
  private:
   void draw();
 
   std::string label_;
+  std::string status_;
   std::size_t total_;
   std::size_t done_ = 0;
   bool enabled_;
