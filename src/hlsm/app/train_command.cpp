@@ -33,6 +33,7 @@ struct TrainLanguageOptions {
   std::uint64_t seed = 1;
   bool resume = false;
   double checkpoint_minutes = 10.0;
+  int threads = 0;  // LibTorch's intra-op threads; 0: its default (the cores)
 };
 
 // "1h02m", "5m03s" or "42s".
@@ -134,6 +135,9 @@ void run_train_language(const TrainLanguageOptions& options) {
                                         ? cache_directory(options.cache) / "models" / "language"
                                         : std::filesystem::path(options.out);
   std::filesystem::create_directories(dir);
+  if (options.threads > 0) {
+    torch::set_num_threads(options.threads);
+  }
   const AlfredData data = AlfredData::open(alfred_directory(options.data));
   const std::vector<std::string> texts = train_split_text(data);
   const Vocabulary vocabulary = language_vocabulary(dir, texts, options.resume);
@@ -186,6 +190,7 @@ void add_train_commands(CLI::App& app) {
       ->add_option("--checkpoint-every-minutes", o->checkpoint_minutes,
                    "Minutes between checkpoints")
       ->capture_default_str();
+  language->add_option("--threads", o->threads, "LibTorch threads (0: one per core)");
   language->callback([o] { run_train_language(*o); });
 }
 
