@@ -2,6 +2,7 @@
 // of the cpu_small BERT encoder on train's text (docs/language.md, "Pretraining").
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -38,7 +39,7 @@ struct TrainLanguageOptions {
 
 // "1h02m", "5m03s" or "42s".
 std::string duration_text(double seconds) {
-  const long long s = static_cast<long long>(seconds + 0.5);
+  const long long s = std::llround(seconds);
   char text[32];
   if (s >= 3600) {
     std::snprintf(text, sizeof(text), "%lldh%02lldm", s / 3600, s / 60 % 60);
@@ -120,6 +121,9 @@ void train_loop(MlmTrainer& trainer, const TrainLanguageOptions& options,
         options.checkpoint_minutes * 60.0) {
       write_checkpoint(trainer, dir, points);
       last_checkpoint = now;
+      std::printf("checkpoint at step %lld: loss %.4f, %.1f examples/s\n",
+                  static_cast<long long>(trainer.steps_done()), step.loss, rate);
+      std::fflush(stdout);
     }
   }
   bar.finish();
