@@ -109,6 +109,7 @@ TEST(MlmTrainer, LossFallsOnATinyCorpus) {
   options.learning_rate = 3e-3;
   MlmTrainer trainer(tiny_config(vocabulary), vocabulary, tiny_corpus(), options);
   std::vector<double> losses;
+  losses.reserve(400);
   for (int i = 0; i < 400; ++i) {
     losses.push_back(trainer.step().loss);
   }
