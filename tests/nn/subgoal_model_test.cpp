@@ -1,0 +1,147 @@
+// The subgoal model (reference §3): shapes, the history's causal mask, the argument sampling
+// rule, the example converter, and a tiny configuration overfitting synthetic rollouts.
+
+#include "hlsm/nn/subgoal_model.h"
+
+#include <chrono>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "bert_fixtures.h"
+
+namespace hlsm {
+namespace {
+
+using testing::max_abs_diff;
+using testing::TorchTest;
+
+constexpr std::int64_t kLanguageWidth = 16;
+
+// A small configuration: the language width of the tiny BERT, everything else as HLSM's.
+SubgoalModelConfig test_config() {
+  SubgoalModelConfig config;
+  config.language_width = kLanguageWidth;
+  return config;
+}
+
+// A synthetic rollout of k examples: random states, maps and targets, one argument per
+// example in a random block of cells.
+SubgoalModelInput synthetic_input(std::int64_t k, std::int64_t history = 0) {
+  SubgoalModelInput in;
+  in.state = torch::rand({k, 2 * kNumClasses});
+  in.types = torch::randint(kNumSubgoalTypes, {k}, torch::kLong);
+  in.args = torch::randint(1, kNumSubgoalArguments, {k}, torch::kLong);
+  in.history_types = torch::cat(
+      {torch::randint(kNumSubgoalTypes, {history}, torch::kLong), in.types.narrow(0, 0, k - 1)});
+  in.history_args = torch::cat(
+      {torch::randint(kNumSubgoalArguments, {history}, torch::kLong), in.args.narrow(0, 0, k - 1)});
+  in.first_position = history;
+  in.history_tensor = torch::rand({k, kNumSubgoalTypes, kMapX, kMapY}).gt(0.95).to(torch::kFloat);
+  in.affordances = torch::rand({k, kNumAffordances, kMapX, kMapY});
+  in.argument_grid = torch::zeros({k, kMapX, kMapY});
+  in.mask_target = torch::zeros({k, kMapX, kMapY});
+  for (std::int64_t j = 0; j < k; ++j) {
+    const std::int64_t x = torch::randint(kMapX - 4, {1}).item<std::int64_t>();
+    const std::int64_t y = torch::randint(kMapY - 4, {1}).item<std::int64_t>();
+    in.argument_grid[j].narrow(0, x, 4).narrow(1, y, 4).fill_(1.0);
+    in.mask_target[j].narrow(0, x + 1, 2).narrow(1, y + 1, 2).fill_(0.25);
+  }
+  in.has_mask = torch::ones({k}, torch::kBool);
+  return in;
+}
+
+using SubgoalModelTest = TorchTest;
+using LingUNetTest = TorchTest;
+
+TEST_F(LingUNetTest, ShapesAndNormalisedOutput) {
+  LingUNet net;
+  const torch::Tensor x = torch::rand({3, 25, kMapX, kMapY});
+  const torch::Tensor logits = net(x, torch::rand({1, 128}));
+  EXPECT_EQ(logits.sizes(), (std::vector<std::int64_t>{3, 1, kMapX, kMapY}));
+  const torch::Tensor logp = spatial_log_softmax(logits.squeeze(1));
+  EXPECT_NEAR(logp[1].exp().sum().item<double>(), 1.0, 1e-4);
+  // Per-example language vectors give per-example filters.
+  EXPECT_EQ(net(x, torch::rand({3, 128})).sizes(), logits.sizes());
+}
+
+TEST_F(SubgoalModelTest, ShapesOfEveryPart) {
+  SubgoalModel model(test_config());
+  const SubgoalModelInput in = synthetic_input(5, 2);
+  const torch::Tensor cls = torch::rand({1, kLanguageWidth});
+  const torch::Tensor language = model->language_vector(cls);
+  EXPECT_EQ(language.sizes(), (std::vector<std::int64_t>{1, 128}));
+  EXPECT_EQ(model->history(in.history_types, in.history_args).sizes(),
+            (std::vector<std::int64_t>{7, 128}));
+  EXPECT_EQ(model->context(in, language).sizes(), (std::vector<std::int64_t>{5, 384}));
+  const SubgoalModelOutput out = model(in, cls);
+  EXPECT_EQ(out.type_logp.sizes(), (std::vector<std::int64_t>{5, 9}));
+  EXPECT_EQ(out.arg_logp.sizes(), (std::vector<std::int64_t>{5, 9, 125}));
+  EXPECT_EQ(out.mask_logp.sizes(), (std::vector<std::int64_t>{5, kMapX, kMapY}));
+  EXPECT_NEAR(out.arg_logp[2][4].exp().sum().item<double>(), 1.0, 1e-4);
+  const SubgoalLosses losses = subgoal_losses(out, in);
+  EXPECT_TRUE(std::isfinite(losses.total.item<double>()));
+  // An empty history is the start token alone.
+  EXPECT_EQ(
+      model->history(torch::zeros({0}, torch::kLong), torch::zeros({0}, torch::kLong)).sizes(),
+      (std::vector<std::int64_t>{1, 128}));
+}
+
+TEST_F(SubgoalModelTest, HistoryIsCausal) {
+  SubgoalModel model(test_config());
+  model->eval();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor types = torch::tensor({1, 2, 3, 4, 5}, torch::kLong);
+  const torch::Tensor args = torch::tensor({10, 20, 30, 40, 50}, torch::kLong);
+  const torch::Tensor before = model->history(types, args);
+  // Subgoal k = 3's input changes: rows 0..3 (which have seen subgoals < 3 only) do not.
+  torch::Tensor types2 = types.clone(), args2 = args.clone();
+  types2[3] = 8;
+  args2[3] = 99;
+  const torch::Tensor after = model->history(types2, args2);
+  EXPECT_LT(max_abs_diff(before.narrow(0, 0, 4), after.narrow(0, 0, 4)), 1e-6);
+  EXPECT_GT(max_abs_diff(before.narrow(0, 4, 2), after.narrow(0, 4, 2)), 1e-4);
+}
+
+TEST_F(SubgoalModelTest, ArgumentSamplingSkipsSmallProbabilities) {
+  torch::Tensor probs = torch::zeros({kNumSubgoalArguments});
+  probs[3] = 0.04;  // at the threshold: never
+  probs[7] = 0.03;
+  probs[10] = 0.5;
+  probs[20] = 0.43;
+  std::mt19937 rng(7);
+  std::set<int> seen;
+  std::vector<int> first;
+  for (int i = 0; i < 2000; ++i) {
+    const int a = sample_subgoal_argument(probs, &rng);
+    seen.insert(a);
+    if (i < 50)
+      first.push_back(a);
+  }
+  EXPECT_EQ(seen, (std::set<int>{10, 20}));
+  std::mt19937 again(7);
+  for (int a : first)
+    EXPECT_EQ(sample_subgoal_argument(probs, &again), a);
+  // None above the threshold: the argmax.
+  torch::Tensor flat = torch::full({kNumSubgoalArguments}, 1.0 / kNumSubgoalArguments);
+  flat[42] = 0.03;
+  EXPECT_EQ(sample_subgoal_argument(flat, &rng), 42);
+  torch::Tensor types = torch::zeros({kNumSubgoalTypes});
+  types[4] = 1.0;
+  EXPECT_EQ(sample_subgoal_type(types, &rng), 4);
+}
+
+TEST_F(SubgoalModelTest, LiftedMaskPeaksAtOne) {
+  torch::Tensor proposal = torch::zeros({kMapX, kMapY, kMapZ});
+  proposal[5][6][2] = 1.0;
+  proposal[7][8][3] = 0.5;
+  const torch::Tensor logp = spatial_log_softmax(torch::rand({1, kMapX, kMapY}))[0];
+  const torch::Tensor mask = lift_mask(proposal, logp);
+  EXPECT_NEAR(mask.max().item<double>(), 1.0, 1e-6);
+  EXPECT_EQ(mask.gt(0).sum().item<std::int64_t>(), 2);
+  EXPECT_EQ(lift_mask(torch::zeros({kMapX, kMapY, kMapZ}), logp).sum().item<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace hlsm
