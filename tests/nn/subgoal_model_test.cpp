@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hlsm/nn/bert_encoder.h"
+
 #include "bert_fixtures.h"
 
 namespace hlsm {
@@ -141,6 +143,100 @@ TEST_F(SubgoalModelTest, LiftedMaskPeaksAtOne) {
   EXPECT_NEAR(mask.max().item<double>(), 1.0, 1e-6);
   EXPECT_EQ(mask.gt(0).sum().item<std::int64_t>(), 2);
   EXPECT_EQ(lift_mask(torch::zeros({kMapX, kMapY, kMapZ}), logp).sum().item<double>(), 0.0);
+}
+
+TEST_F(SubgoalModelTest, PredictionAtKIgnoresLaterSubgoals) {
+  SubgoalModel model(test_config());
+  model->eval();
+  torch::NoGradGuard no_grad;
+  const SubgoalModelInput in = synthetic_input(6, 1);
+  const torch::Tensor cls = torch::rand({1, kLanguageWidth});
+  const SubgoalModelOutput before = model(in, cls);
+  // Subgoal k + 1 = 3 (history position 1 + 3) changes: predictions 0..3 stay.
+  SubgoalModelInput changed = in;
+  changed.history_types = in.history_types.clone();
+  changed.history_args = in.history_args.clone();
+  changed.history_types[4] = (in.history_types[4].item<std::int64_t>() + 1) % kNumSubgoalTypes;
+  changed.history_args[4] = (in.history_args[4].item<std::int64_t>() + 7) % kNumSubgoalArguments;
+  const SubgoalModelOutput after = model(changed, cls);
+  EXPECT_LT(max_abs_diff(before.arg_logp.narrow(0, 0, 4), after.arg_logp.narrow(0, 0, 4)), 1e-6);
+  EXPECT_GT(max_abs_diff(before.arg_logp.narrow(0, 4, 2), after.arg_logp.narrow(0, 4, 2)), 1e-6);
+}
+
+// A tiny configuration without dropout fits two synthetic rollouts of 4 subgoals: the summed
+// loss starts near ln 9 + ln 125 + ln 3721 = 15.2 and its floor is the mask's ln 4 = 1.39.
+TEST_F(SubgoalModelTest, TinyModelOverfitsSyntheticRollouts) {
+  SubgoalModelConfig config = test_config();
+  config.width = 32;
+  config.history_heads = 4;
+  config.history_feedforward = 32;
+  config.dropout = 0.0;
+  config.lingunet.hidden = 8;
+  config.lingunet.bottleneck = 4;
+  config.lingunet.dropout = 0.0;
+  SubgoalModel model(config);
+  const std::vector<SubgoalModelInput> data = {synthetic_input(4), synthetic_input(4)};
+  const std::vector<torch::Tensor> goals = {torch::rand({1, kLanguageWidth}),
+                                            torch::rand({1, kLanguageWidth})};
+  torch::optim::Adam adam(model->parameters(), torch::optim::AdamOptions(1e-2));
+  constexpr int kSteps = 150;
+  double first = 0.0, last = 0.0;
+  for (int step = 0; step < kSteps; ++step) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      adam.zero_grad();
+      const SubgoalLosses losses = subgoal_losses(model(data[i], goals[i]), data[i]);
+      losses.total.backward();
+      adam.step();
+      sum += losses.total.item<double>();
+    }
+    if (step == 0)
+      first = sum;
+    last = sum;
+  }
+  RecordProperty("first_loss", std::to_string(first));
+  RecordProperty("last_loss", std::to_string(last));
+  std::printf("summed loss over 2 rollouts: %.3f -> %.3f\n", first, last);
+  EXPECT_GT(first, 20.0);
+  EXPECT_LT(last, 6.0);
+}
+
+// Forward and backward of one rollout of 8 subgoals at HLSM's sizes on one thread, with the
+// CPU-sized language encoder on a 50-token goal (the figures in docs/subgoal_model.md).
+TEST_F(SubgoalModelTest, ForwardBackwardTiming) {
+  SubgoalModelConfig config;
+  SubgoalModel model(config);
+  BertEncoder encoder(BertConfig::cpu_small());
+  const SubgoalModelInput in = synthetic_input(8);
+  const torch::Tensor ids = torch::randint(1000, {1, 50}, torch::kLong);
+  std::printf(
+      "parameters: state %lld, language %lld, history %lld, predictor %lld, "
+      "LingUNet %lld, total %lld; encoder %lld\n",
+      static_cast<long long>(parameter_count(*model->state_encoder)),
+      static_cast<long long>(parameter_count(*model->language_projection)),
+      static_cast<long long>(parameter_count(*model->history)),
+      static_cast<long long>(parameter_count(*model->predictor)),
+      static_cast<long long>(parameter_count(*model->mask_refiner)),
+      static_cast<long long>(parameter_count(*model)),
+      static_cast<long long>(parameter_count(*encoder)));
+  using Clock = std::chrono::steady_clock;
+  constexpr int kRuns = 5;
+  double model_ms = 0.0, total_ms = 0.0;
+  for (int run = 0; run <= kRuns; ++run) {
+    const auto t0 = Clock::now();
+    subgoal_losses(model(in, torch::rand({1, config.language_width})), in).total.backward();
+    const auto t1 = Clock::now();
+    const torch::Tensor cls = encoder(ids).cls;
+    subgoal_losses(model(in, cls), in).total.backward();
+    const auto t2 = Clock::now();
+    if (run == 0)
+      continue;  // warm-up
+    model_ms += std::chrono::duration<double, std::milli>(t1 - t0).count() / kRuns;
+    total_ms += std::chrono::duration<double, std::milli>(t2 - t1).count() / kRuns;
+  }
+  std::printf("forward+backward, 8 subgoals, 1 thread: model %.1f ms, with encoder %.1f ms\n",
+              model_ms, total_ms);
+  EXPECT_GT(model_ms, 0.0);
 }
 
 }  // namespace
