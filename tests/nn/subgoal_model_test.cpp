@@ -239,5 +239,52 @@ TEST_F(SubgoalModelTest, ForwardBackwardTiming) {
   EXPECT_GT(model_ms, 0.0);
 }
 
+// Two examples of one episode: Pickup of class 20 (one observed voxel, one unobserved), then
+// Put on class 40 with no mask, holding class 20.
+TEST_F(SubgoalModelTest, ConverterBuildsTheRolloutTensors) {
+  constexpr int kApple = 20;
+  VoxelMap map;
+  std::vector<float> values(kNumClasses, 0.0f);
+  values[kApple] = 0.8f;
+  map.set_voxel(VoxelMap::index(10, 12, 3), values.data(), 1.0f, true);
+  values[kApple] = 0.5f;
+  map.set_voxel(VoxelMap::index(30, 30, 2), values.data(), 1.0f, false);
+  std::vector<SubgoalExample> rollout(2);
+  rollout[0].map = SparseVoxelMap::capture(map);
+  rollout[0].type = SubgoalType::kPickup;
+  rollout[0].argument_class = kApple;
+  rollout[0].argument_voxels = {static_cast<std::uint16_t>(VoxelMap::index(10, 12, 3)),
+                                static_cast<std::uint16_t>(VoxelMap::index(30, 30, 2))};
+  rollout[1].map = rollout[0].map;
+  rollout[1].inventory_class = kApple;
+  rollout[1].history_types = {SubgoalType::kPickup};
+  rollout[1].history_classes = {kApple};
+  rollout[1].type = SubgoalType::kPut;
+  rollout[1].argument_class = 40;
+  const SubgoalModelInput in = make_subgoal_input(rollout);
+  const auto pickup = static_cast<std::int64_t>(SubgoalType::kPickup);
+  EXPECT_FLOAT_EQ(in.state[0][kApple].item<float>(), 0.8f);
+  EXPECT_EQ(in.state[0].narrow(0, kNumClasses, kNumClasses).sum().item<float>(), 0.0f);
+  EXPECT_EQ(in.state[1][kNumClasses + kApple].item<float>(), 1.0f);
+  EXPECT_EQ(in.first_position, 0);
+  EXPECT_TRUE(in.history_types.equal(torch::tensor({pickup}, torch::kLong)));
+  EXPECT_TRUE(in.history_args.equal(torch::tensor({kApple + 1}, torch::kLong)));
+  EXPECT_TRUE(in.args.equal(torch::tensor({kApple + 1, 41}, torch::kLong)));
+  // The history tensor: nothing before the first, the Pickup's two cells at the second.
+  EXPECT_EQ(in.history_tensor[0].sum().item<float>(), 0.0f);
+  EXPECT_EQ(in.history_tensor[1][pickup].sum().item<float>(), 2.0f);
+  EXPECT_EQ(in.history_tensor[1][pickup][30][30].item<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(in.argument_grid[0][10][12].item<float>(), 0.8f);
+  EXPECT_FLOAT_EQ(in.argument_grid[0][30][30].item<float>(), 0.5f);
+  // The target keeps the observed cell only; the Put has no mask.
+  EXPECT_EQ(in.mask_target[0][10][12].item<float>(), 1.0f);
+  EXPECT_FLOAT_EQ(in.mask_target[0].sum().item<float>(), 1.0f);
+  EXPECT_TRUE(in.has_mask.equal(torch::tensor({true, false})));
+  EXPECT_EQ(in.affordances[0][0][10][12].item<float>(), 1.0f);
+  SubgoalModel model(test_config());
+  const SubgoalLosses losses = subgoal_losses(model(in, torch::rand({1, kLanguageWidth})), in);
+  EXPECT_TRUE(std::isfinite(losses.mask.item<double>()));
+}
+
 }  // namespace
 }  // namespace hlsm
