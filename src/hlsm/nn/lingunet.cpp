@@ -53,8 +53,9 @@ LingUNetImpl::LingUNetImpl(const LingUNetConfig& config) : config_(config) {
     const std::int64_t out = level == 0 ? config.out_channels : h;
     decoders->push_back(torch::nn::ConvTranspose2d(
         torch::nn::ConvTranspose2dOptions(in, out, 3).stride(2).padding(1)));
-    if (level > 0)
+    if (level > 0) {
       decoder_norms->push_back(instance_norm(out));
+    }
   }
 }
 
@@ -70,8 +71,9 @@ torch::Tensor LingUNetImpl::forward(const torch::Tensor& x, const torch::Tensor&
   for (int level = 0; level < kLevels; ++level) {
     sizes.push_back({y.size(2), y.size(3)});
     y = encoders[level]->as<DoubleConv>()->forward(y);
-    if (level == kLevels - 1)
+    if (level == kLevels - 1) {
       y = deep_dropout(y);
+    }
     // Per example, a unit-norm [bottleneck, hidden] 1x1 filter from the language vector.
     torch::Tensor f = filters[level]->as<torch::nn::Linear>()->forward(language);
     f = torch::nn::functional::normalize(f, torch::nn::functional::NormalizeFuncOptions().dim(1));
@@ -84,8 +86,9 @@ torch::Tensor LingUNetImpl::forward(const torch::Tensor& x, const torch::Tensor&
     const torch::Tensor in = i == 0 ? levels[level] : torch::cat({up, levels[level]}, 1);
     const std::vector<std::int64_t>& size = sizes[level];
     up = decoders[i]->as<torch::nn::ConvTranspose2d>()->forward(in, size);
-    if (level > 0)
+    if (level > 0) {
       up = leaky(decoder_norms[i]->as<torch::nn::InstanceNorm2d>()->forward(up));
+    }
   }
   return up;
 }

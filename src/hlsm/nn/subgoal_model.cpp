@@ -154,8 +154,9 @@ int sample_subgoal_type(const torch::Tensor& type_probs, std::mt19937* rng) {
 
 int sample_subgoal_argument(const torch::Tensor& arg_probs, std::mt19937* rng) {
   const torch::Tensor kept = arg_probs.detach() * (arg_probs.detach() > kArgumentMinProbability);
-  if (kept.sum().item<double>() <= 0.0)
+  if (kept.sum().item<double>() <= 0.0) {
     return static_cast<int>(arg_probs.argmax().item<int64_t>());
+  }
   return sample_index(kept, rng);
 }
 
