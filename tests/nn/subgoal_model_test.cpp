@@ -286,5 +286,42 @@ TEST_F(SubgoalModelTest, ConverterBuildsTheRolloutTensors) {
   EXPECT_TRUE(std::isfinite(losses.mask.item<double>()));
 }
 
+// Inference: a seeded proposal repeats, and its mask lies on the argument class's voxels.
+TEST_F(SubgoalModelTest, ProposalIsSeededAndOnTheArgumentsVoxels) {
+  VoxelMap map;
+  std::vector<float> values(kNumClasses, 0.0f);
+  for (int c = 0; c < kNumClasses; ++c) {
+    values[c] = 1.0f;
+    map.set_voxel(VoxelMap::index(c % kMapX, c / kMapX + 3, 2), values.data(), 1.0f, true);
+    values[c] = 0.0f;
+  }
+  SubgoalExample example;
+  example.map = SparseVoxelMap::capture(map);
+  example.history_types = {SubgoalType::kOpen};
+  example.history_classes = {7};
+  const SubgoalModelInput in = make_subgoal_input({example});
+  EXPECT_EQ(in.first_position, 1);
+  SubgoalModel model(test_config());
+  model->eval();
+  const torch::Tensor cls = torch::rand({1, kLanguageWidth});
+  std::mt19937 rng(3), again(3);
+  int with_argument = 0;
+  for (int i = 0; i < 5; ++i) {
+    const SubgoalProposal p = propose_subgoal(model, in, cls, example.map, &rng);
+    const SubgoalProposal q = propose_subgoal(model, in, cls, example.map, &again);
+    EXPECT_EQ(p.type, q.type);
+    ASSERT_EQ(p.argument_class, q.argument_class);
+    if (p.argument_class < 0) {
+      continue;
+    }
+    ++with_argument;
+    const int c = p.argument_class;
+    EXPECT_NEAR(p.mask.max().item<double>(), 1.0, 1e-6);
+    EXPECT_EQ(p.mask[c % kMapX][c / kMapX + 3][2].item<float>(), 1.0f);
+    EXPECT_EQ(p.mask.gt(0).sum().item<std::int64_t>(), 1);
+  }
+  EXPECT_GT(with_argument, 0);
+}
+
 }  // namespace
 }  // namespace hlsm

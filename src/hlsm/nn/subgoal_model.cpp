@@ -166,4 +166,39 @@ torch::Tensor lift_mask(const torch::Tensor& proposal_3d, const torch::Tensor& m
   return peak > 0.0 ? mask / peak : torch::zeros_like(mask);
 }
 
+torch::Tensor argument_volume(const SparseVoxelMap& map, int cls) {
+  torch::Tensor volume = torch::zeros({kMapX, kMapY, kMapZ});
+  float* v = volume.data_ptr<float>();  // VoxelMap::index order
+  for (std::size_t i = 0; i < map.voxels.size(); ++i) {
+    for (std::uint32_t j = map.offsets[i]; j < map.offsets[i + 1]; ++j) {
+      if (map.classes[j] == cls) {
+        v[map.voxels[i]] = map.values[j];
+      }
+    }
+  }
+  return volume;
+}
+
+SubgoalProposal propose_subgoal(SubgoalModel& model, const SubgoalModelInput& input,
+                                const torch::Tensor& cls, const SparseVoxelMap& map,
+                                std::mt19937* rng) {
+  TORCH_CHECK(input.state.size(0) == 1, "propose_subgoal: one example at a time");
+  torch::NoGradGuard no_grad;
+  const torch::Tensor language = model->language_vector(cls);
+  auto [type_logp, arg_logp] = model->predictor(model->context(input, language));
+  SubgoalProposal proposal;
+  const int type = sample_subgoal_type(type_logp[0].exp(), rng);
+  proposal.type = static_cast<SubgoalType>(type);
+  proposal.argument_class = sample_subgoal_argument(arg_logp[0][type].exp(), rng) - 1;
+  if (proposal.argument_class < 0) {
+    return proposal;
+  }
+  const torch::Tensor volume = argument_volume(map, proposal.argument_class);
+  const torch::Tensor mask_logp = model->refine_mask(
+      input.history_tensor, torch::tensor({static_cast<std::int64_t>(type)}, torch::kLong),
+      volume.amax(2).unsqueeze(0), input.affordances, language);
+  proposal.mask = lift_mask(volume, mask_logp[0]);
+  return proposal;
+}
+
 }  // namespace hlsm

@@ -125,6 +125,23 @@ SubgoalLosses subgoal_losses(const SubgoalModelOutput& output, const SubgoalMode
 int sample_subgoal_type(const torch::Tensor& type_probs, std::mt19937* rng);
 int sample_subgoal_argument(const torch::Tensor& arg_probs, std::mt19937* rng);
 
+// The argument class's voxel data [61, 61, 10] (the 3D proposal; all zero for cls < 0).
+torch::Tensor argument_volume(const SparseVoxelMap& map, int cls);
+
+// One inference step's subgoal: type, argument class (-1: none) and 3D mask (undefined when
+// there is no argument).
+struct SubgoalProposal {
+  SubgoalType type = SubgoalType::kStop;
+  int argument_class = -1;
+  torch::Tensor mask;
+};
+
+// Samples the next subgoal for a one-example input (K = 1; its history the subgoals so far,
+// its targets ignored) from `map`'s state, then refines and lifts its argument mask.
+SubgoalProposal propose_subgoal(SubgoalModel& model, const SubgoalModelInput& input,
+                                const torch::Tensor& cls, const SparseVoxelMap& map,
+                                std::mt19937* rng);
+
 // The 3D mask at inference: proposal_3d [61, 61, 10] (the argument class's voxel data) times
 // P_2d [61, 61], divided by its maximum (all zero if the product is).
 torch::Tensor lift_mask(const torch::Tensor& proposal_3d, const torch::Tensor& mask_logp_2d);
