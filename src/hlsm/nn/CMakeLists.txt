@@ -1,4 +1,4 @@
-#The neural networks(LibTorch, CPU) : the BERT - style language encoder(docs / language.md).
+#The neural networks(LibTorch, CPU) : the BERT - style language encoder(docs / language.md) and HLSM's subgoal model (docs / subgoal_model.md).
 #Torch headers are included only by this library's sources and the headers that need them.
 add_library(hlsm_nn bert_checkpoint.cpp bert_config.cpp bert_encoder.cpp lingunet.cpp subgoal_model.cpp
     subgoal_model_input.cpp)
