@@ -14,6 +14,7 @@
 #include "hlsm/sim/render/renderer.h"
 #include "hlsm/sim/sim_env.h"
 
+#include "simulator_support.h"
 #include "test_support.h"
 
 namespace hlsm {
@@ -22,40 +23,26 @@ namespace {
 class EvalIntegration : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const auto shared = testing::shared_data();
-    if (!shared) {
-      return;
+    sim_ = testing::TestSimulator::open().release();
+    if (sim_->library != nullptr) {
+      const AlfredData data = AlfredData::open(*sim_->shared / "alfred");
+      trajectories_ = new std::vector<Trajectory>(data.load_split("valid_unseen"));
     }
-    try {
-      renderer_ = Renderer::create().release();
-    } catch (const Error& e) {
-      no_renderer_ = e.what();
-      return;
-    }
-    cache_ = new testing::SceneCache();
-    library_ = new SceneLibrary(SceneLibrary::open(*shared, cache_->path()));
-    const AlfredData data = AlfredData::open(*shared / "alfred");
-    trajectories_ = new std::vector<Trajectory>(data.load_split("valid_unseen"));
   }
   static void TearDownTestSuite() {
     delete trajectories_;
-    delete library_;
-    delete cache_;
-    delete renderer_;
+    delete sim_;
   }
   void SetUp() override {
-    if (!no_renderer_.empty()) {
-      GTEST_SKIP() << "no EGL/OpenGL here: " << no_renderer_;
-    }
-    if (library_ == nullptr) {
-      GTEST_SKIP() << "shared data not found (set HLSM_SHARED): integration test skipped";
+    if (const std::string why = sim_->skip_reason(); !why.empty()) {
+      GTEST_SKIP() << why;
     }
   }
 
   static EpisodeResult run(std::size_t index, std::uint64_t seed) {
     auto perception = make_perception("oracle");
     SimEnvOptions options{true, true};
-    SimEnv env(*library_, renderer_, options);
+    SimEnv env(*sim_->library, sim_->renderer.get(), options);
     InteractionPoseSampler poses;
     HierarchicalAgent agent(perception.get(), &poses);
     const Trajectory& t = (*trajectories_)[index];
@@ -63,10 +50,7 @@ class EvalIntegration : public ::testing::Test {
     return run_episode(env, &env, agent, t, 0, seed, EpisodeLimits{}, nullptr);
   }
 
-  static inline Renderer* renderer_ = nullptr;
-  static inline std::string no_renderer_;
-  static inline testing::SceneCache* cache_ = nullptr;
-  static inline SceneLibrary* library_ = nullptr;
+  static inline testing::TestSimulator* sim_ = nullptr;
   static inline std::vector<Trajectory>* trajectories_ = nullptr;
 };
 
@@ -114,7 +98,7 @@ TEST_F(EvalIntegration, EpisodesFollowAlfredsLimitsAndMostSucceed) {
 // The simulator as the evaluation's oracle: episodes by key, the start pose kept while the
 // agent moves, one expert target per expert interaction, the goal unmet at the start.
 TEST_F(EvalIntegration, TheSimulatorIsTheEpisodesOracle) {
-  SimEnv env(*library_, renderer_);
+  SimEnv env(*sim_->library, sim_->renderer.get());
   EXPECT_THROW(env.start_pose(), Error);
   EXPECT_THROW(env.goal_progress(), Error);
   const Trajectory& t = (*trajectories_)[3];

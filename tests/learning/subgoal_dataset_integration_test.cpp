@@ -11,6 +11,7 @@
 #include "hlsm/learning/subgoal_dataset.h"
 #include "hlsm/sim/replay/expert_plan.h"
 
+#include "simulator_support.h"
 #include "test_support.h"
 
 namespace hlsm {
@@ -21,42 +22,26 @@ constexpr std::size_t kTrajectories = 4;
 class SubgoalDatasetIntegration : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const auto shared = testing::shared_data();
-    if (!shared) {
+    sim_ = testing::TestSimulator::open().release();
+    if (sim_->library == nullptr) {
       return;
     }
-    try {
-      renderer_ = Renderer::create().release();
-    } catch (const Error& e) {
-      no_renderer_ = e.what();
-      return;
-    }
-    cache_ = new testing::SceneCache();
-    library_ = new SceneLibrary(SceneLibrary::open(*shared, cache_->path()));
-    data_ = new AlfredData(AlfredData::open(*shared / "alfred"));
-    dataset_ = new SubgoalDataset(
-        build_subgoal_dataset(*library_, *data_, "train", kTrajectories, renderer_, "test"));
+    data_ = new AlfredData(AlfredData::open(*sim_->shared / "alfred"));
+    dataset_ = new SubgoalDataset(build_subgoal_dataset(
+        *sim_->library, *data_, "train", kTrajectories, sim_->renderer.get(), "test"));
   }
   static void TearDownTestSuite() {
     delete dataset_;
     delete data_;
-    delete library_;
-    delete cache_;
-    delete renderer_;
+    delete sim_;
   }
   void SetUp() override {
-    if (!no_renderer_.empty()) {
-      GTEST_SKIP() << "no EGL/OpenGL here: " << no_renderer_;
-    }
-    if (library_ == nullptr) {
-      GTEST_SKIP() << "shared data not found (set HLSM_SHARED): integration test skipped";
+    if (const std::string why = sim_->skip_reason(); !why.empty()) {
+      GTEST_SKIP() << why;
     }
   }
 
-  static inline Renderer* renderer_ = nullptr;
-  static inline std::string no_renderer_;
-  static inline testing::SceneCache* cache_ = nullptr;
-  static inline SceneLibrary* library_ = nullptr;
+  static inline testing::TestSimulator* sim_ = nullptr;
   static inline AlfredData* data_ = nullptr;
   static inline SubgoalDataset* dataset_ = nullptr;
 };
@@ -77,7 +62,7 @@ TEST_F(SubgoalDatasetIntegration, OneExamplePerInteractionThenStop) {
   std::size_t interactions = 0;
   std::size_t masked = 0;
   for (const Trajectory& t : trajectories) {
-    const auto expert = expert_interactions(library_->scene(t.scene.floor_plan), t);
+    const auto expert = expert_interactions(sim_->library->scene(t.scene.floor_plan), t);
     for (std::size_t k = 0; k <= expert.size(); ++k, ++next) {
       ASSERT_LT(next, dataset_->examples.size());
       const SubgoalExample& e = dataset_->examples[next];
@@ -102,13 +87,15 @@ TEST_F(SubgoalDatasetIntegration, OneExamplePerInteractionThenStop) {
 }
 
 TEST_F(SubgoalDatasetIntegration, TwoBuildsAreByteIdentical) {
-  const SubgoalDataset again =
-      build_subgoal_dataset(*library_, *data_, "train", kTrajectories, renderer_, "test");
+  const SubgoalDataset again = build_subgoal_dataset(*sim_->library, *data_, "train", kTrajectories,
+                                                     sim_->renderer.get(), "test");
   EXPECT_EQ(encode_subgoal_dataset(again), encode_subgoal_dataset(*dataset_));
 }
 
 TEST_F(SubgoalDatasetIntegration, OnlyTrain) {
-  EXPECT_THROW(build_subgoal_dataset(*library_, *data_, "valid_seen", 1, renderer_, "test"), Error);
+  EXPECT_THROW(
+      build_subgoal_dataset(*sim_->library, *data_, "valid_seen", 1, sim_->renderer.get(), "test"),
+      Error);
 }
 
 }  // namespace
