@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hlsm/core/frames.h"
+
 namespace hlsm {
 
 namespace {
-
-constexpr double kGrid = 0.25;
 
 using Point = std::array<double, 2>;
 using Polygon = std::vector<Point>;
@@ -75,7 +75,7 @@ double distance(const Point& p, const Polygon& polygon) {
 }
 
 Point centre(const std::array<int, 2>& cell) {
-  return {cell[0] * kGrid, cell[1] * kGrid};
+  return {cell[0] * kGridCell, cell[1] * kGridCell};
 }
 
 bool is_obstacle_type(const MetadataObject& m) {

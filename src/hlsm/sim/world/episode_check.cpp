@@ -1,7 +1,6 @@
 #include "hlsm/sim/world/episode_check.h"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 #include "hlsm/sim/world/episode_setup.h"
@@ -19,8 +18,7 @@ std::vector<std::string> episode_setup_problems(const SceneAsset& asset, const S
                                                 const World& world) {
   std::vector<std::string> problems;
   const AgentState& agent = world.agent();
-  const auto cell = [](double metres) { return static_cast<int>(std::lround(metres / 0.25)); };
-  if (!world.navigable(cell(agent.x), cell(agent.z))) {
+  if (!world.navigable(agent.cell_x(), agent.cell_z())) {
     problems.emplace_back("the agent starts on a cell that is not navigable");
   }
   for (const ObjectPose& pose : scene.object_poses) {
