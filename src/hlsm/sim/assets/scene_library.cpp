@@ -33,11 +33,6 @@ void fnv(std::uint64_t* h, const void* data, std::size_t n) {
   }
 }
 
-// The train split's trajectory keys, in the split file's order.
-std::vector<std::string> train_split_keys(const fs::path& shared_dir) {
-  return AlfredData::open(shared_dir / "alfred").split_file().split("train").trajectories();
-}
-
 int scene_number(const std::string& floor_plan) {
   return std::atoi(floor_plan.c_str() + 9);
 }
@@ -82,8 +77,10 @@ fs::path cache_directory(const std::string& flag) {
 std::string scene_input_stamp(const fs::path& shared_dir) {
   // The data rule: only the floor plans' own data and the train split's annotations.
   std::vector<std::pair<std::string, fs::path>> files;
+  // (The split file, which says which of train's trajectories count, by its size and time.)
   const fs::path roots[] = {shared_dir / "alfred" / "json_2.1.0" / "train",
-                            shared_dir / "alfred" / "layouts", shared_dir / "ai2thor"};
+                            shared_dir / "alfred" / "splits", shared_dir / "alfred" / "layouts",
+                            shared_dir / "ai2thor"};
   for (const fs::path& root : roots) {
     require_directory(root, "building scenes");
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -102,10 +99,6 @@ std::string scene_input_stamp(const fs::path& shared_dir) {
     fnv(&h, relative.data(), relative.size());
     fnv(&h, &size, sizeof(size));
     fnv(&h, &mtime, sizeof(mtime));
-  }
-  // Which of train's trajectories the split file lists.
-  for (const std::string& key : train_split_keys(shared_dir)) {
-    fnv(&h, key.data(), key.size() + 1);
   }
   char text[17];
   std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));

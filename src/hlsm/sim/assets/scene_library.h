@@ -1,8 +1,8 @@
 #pragma once
 // The compiled scenes, cached on disk. The cache lives in <cache>/scenes/<stamp>/, where
-// the stamp identifies the inputs (every trajectory, layout and metadata file by path,
-// size and modification time, and the builder's version): changed inputs give a new stamp,
-// so stale assets are never read, and are rebuilt on first use.
+// the stamp identifies the inputs (train's trajectories, the split file, the layouts and
+// AI2-THOR's files by path, size and modification time, and the builder's version): changed inputs
+// give a new stamp, so stale assets are never read, and are rebuilt on first use.
 
 #include <filesystem>
 #include <functional>
