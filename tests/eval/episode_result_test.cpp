@@ -137,7 +137,10 @@ TEST(FailureCategoryTest, NamesRoundTrip) {
       {FailureCategory::kInteractionFailed, "interaction_failed"},
       {FailureCategory::kWrongObject, "wrong_object"},
       {FailureCategory::kHorizon, "horizon"},
-      {FailureCategory::kFailureLimit, "failure_limit"}};
+      {FailureCategory::kFailureLimit, "failure_limit"},
+      {FailureCategory::kWrongSubgoalType, "wrong_subgoal_type"},
+      {FailureCategory::kWrongArgument, "wrong_argument"},
+      {FailureCategory::kStoppedEarly, "stopped_early"}};
   ASSERT_EQ(static_cast<int>(expected.size()), kNumFailureCategories);
   for (const auto& [category, name] : expected) {
     EXPECT_EQ(failure_category_name(category), name);

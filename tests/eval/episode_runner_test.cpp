@@ -149,5 +149,54 @@ TEST_F(EpisodeRunnerTest, OracleSubgoalsWithoutAnOracleAreRefused) {
   EXPECT_TRUE(env.keys.empty());  // refused before the episode starts
 }
 
+// A high level that stops at once, remembering the instruction it was made with.
+class StopHighLevel : public HighLevelController {
+ public:
+  Subgoal next(const HighLevelInput& /*input*/, Rng& /*rng*/) override { return Subgoal{}; }
+  std::vector<float> argument_mask(const Subgoal& /*s*/, const VoxelMap& /*m*/) const override {
+    return {};
+  }
+  void finished(const Subgoal& /*s*/, bool /*passed*/) override {}
+};
+
+TEST_F(EpisodeRunnerTest, TheFactorysHighLevelGetsTheInstructionAndAnEarlyStopIsItsFault) {
+  FakeEnv env(true);
+  FakeOracle oracle;
+  ExpertTarget apple;
+  apple.action = ActionType::kPickupObject;
+  apple.object_type = "Apple";
+  oracle.targets = {apple};
+  oracle.goal = GoalProgress{0, 2};
+  std::string instruction;
+  const HighLevelFactory factory = [&](const std::string& text, const EpisodeOracle&) {
+    instruction = text;
+    return std::make_unique<StopHighLevel>();
+  };
+  HierarchicalAgent agent(&perception_, &poses_);
+  const EpisodeResult r =
+      run_episode(env, &oracle, agent, trajectory_, 1, 7, EpisodeLimits{}, nullptr, factory);
+  EXPECT_EQ(instruction, "Put an apple in the fridge.");
+  EXPECT_EQ(r.end, EpisodeEnd::kStop);
+  EXPECT_EQ(r.category, FailureCategory::kStoppedEarly);
+}
+
+TEST(HighLevelCategory, TheFirstDifferenceFromTheExpertPlanDecides) {
+  const int apple = class_index("Apple");
+  const int fridge = class_index("Fridge");
+  const int mug = class_index("Mug");
+  const std::vector<std::pair<SubgoalType, int>> expert = {
+      {SubgoalType::kPickup, apple}, {SubgoalType::kOpen, fridge}, {SubgoalType::kPut, fridge}};
+  EXPECT_EQ(high_level_category({{SubgoalType::kPickup, mug}}, expert, true),
+            FailureCategory::kWrongArgument);
+  EXPECT_EQ(high_level_category({{SubgoalType::kPickup, apple}, {SubgoalType::kPut, fridge}},
+                                expert, false),
+            FailureCategory::kWrongSubgoalType);
+  EXPECT_EQ(high_level_category({{SubgoalType::kPickup, apple}}, expert, true),
+            FailureCategory::kStoppedEarly);
+  // Following the expert so far without stopping: the low level's failure, not the high's.
+  EXPECT_EQ(high_level_category({{SubgoalType::kPickup, apple}}, expert, false), std::nullopt);
+  EXPECT_EQ(high_level_category(expert, expert, true), std::nullopt);
+}
+
 }  // namespace
 }  // namespace hlsm

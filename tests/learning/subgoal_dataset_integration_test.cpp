@@ -92,10 +92,20 @@ TEST_F(SubgoalDatasetIntegration, TwoBuildsAreByteIdentical) {
   EXPECT_EQ(encode_subgoal_dataset(again), encode_subgoal_dataset(*dataset_));
 }
 
-TEST_F(SubgoalDatasetIntegration, OnlyTrain) {
+TEST_F(SubgoalDatasetIntegration, OnlySplitsWithExpertPlans) {
   EXPECT_THROW(
-      build_subgoal_dataset(*sim_->library, *data_, "valid_seen", 1, sim_->renderer.get(), "test"),
+      build_subgoal_dataset(*sim_->library, *data_, "tests_seen", 1, sim_->renderer.get(), "test"),
       Error);
+  const SubgoalDataset valid =
+      build_subgoal_dataset(*sim_->library, *data_, "valid_seen", 1, sim_->renderer.get(), "test");
+  EXPECT_FALSE(valid.examples.empty());
+}
+
+TEST_F(SubgoalDatasetIntegration, EvaluationSplitsHaveTheirOwnStamp) {
+  const std::filesystem::path& shared = *sim_->shared;
+  EXPECT_NE(subgoal_dataset_stamp(shared, "valid_unseen"), subgoal_dataset_stamp(shared));
+  EXPECT_EQ(subgoal_dataset_stamp(shared, "valid_unseen"),
+            subgoal_dataset_stamp(shared) + "-valid_unseen");
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ void HierarchicalAgent::reset(HighLevelController* high_level, std::uint64_t see
   gave_up_ = false;
   subgoals_done_ = 0;
   subgoals_failed_ = 0;
+  passed_.clear();
   log_.clear();
 }
 
@@ -132,6 +133,7 @@ std::optional<Action> HierarchicalAgent::next_action(const Observation& observat
     log_.push_back(done.describe() + (passed ? ": passed" : ": failed, " + step.detail));
     if (passed) {
       history_.add(done.type, done.argument_mask);
+      passed_.emplace_back(done.type, done.argument_class);
       ++subgoals_done_;
     } else {
       last_failure_ = step.failure;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hlsm/core/random.h"
@@ -52,6 +53,8 @@ class HierarchicalAgent {
   const std::string& last_failure_detail() const { return last_failure_detail_; }
   bool gave_up() const { return gave_up_; }
   int subgoals_done() const { return subgoals_done_; }
+  // The subgoals that passed, in order: type and argument class.
+  const std::vector<std::pair<SubgoalType, int>>& passed_subgoals() const { return passed_; }
   int subgoals_failed() const { return subgoals_failed_; }
   const std::vector<std::string>& log() const { return log_; }  // one line per subgoal
 
@@ -85,6 +88,7 @@ class HierarchicalAgent {
   bool gave_up_ = false;
   int subgoals_done_ = 0;
   int subgoals_failed_ = 0;
+  std::vector<std::pair<SubgoalType, int>> passed_;
   std::vector<std::string> log_;
 };
 

@@ -19,7 +19,10 @@ void add_map_commands(CLI::App& app);
 // `hlsm eval`.
 void add_eval_commands(CLI::App& app);
 
-// `hlsm train language`.
+// `hlsm train language`, `hlsm train subgoals`.
 void add_train_commands(CLI::App& app);
+
+// `hlsm subgoals eval`.
+void add_subgoals_commands(CLI::App& app);
 
 }  // namespace hlsm

@@ -116,6 +116,7 @@ void print_stats(const std::vector<SplitStats>& all) {
 struct SubgoalOptions {
   std::string data;
   std::string cache;
+  std::string split = "train";
   std::size_t limit = 0;
   bool force = false;
   int show = 3;
@@ -144,12 +145,14 @@ void run_data_subgoals(const SubgoalOptions& o) {
   const auto shared = alfred_directory(o.data).parent_path();
   std::unique_ptr<ProgressBar> bar;
   const CachedSubgoalDataset cached = load_or_build_subgoal_dataset(
-      shared, cache_directory(o.cache), o.limit, o.force, [&](std::size_t done, std::size_t n) {
+      shared, cache_directory(o.cache), o.limit, o.force,
+      [&](std::size_t done, std::size_t n) {
         if (!bar) {
           bar = std::make_unique<ProgressBar>("subgoal dataset", n);
         }
         bar->update(done);
-      });
+      },
+      o.split);
   bar.reset();
   if (!cached.rebuild_reason.empty()) {
     std::printf("rebuilt the cached file: %s\n", cached.rebuild_reason.c_str());
@@ -196,10 +199,12 @@ void run_data_subgoals(const SubgoalOptions& o) {
 void add_subgoal_command(CLI::App* data) {
   auto o = std::make_shared<SubgoalOptions>();
   CLI::App* sub = data->add_subcommand(
-      "subgoals", "Build (or read) the subgoal dataset of train's expert replays");
+      "subgoals", "Build (or read) the subgoal dataset of a split's expert replays");
   sub->add_option("--data", o->data, "ALFRED data directory, or the shared directory above it");
   sub->add_option("--cache", o->cache, "Cache directory (scenes and datasets)");
-  sub->add_option("--limit", o->limit, "Only the first N train trajectories");
+  sub->add_option("--split", o->split, "train (to fit), or valid_seen or valid_unseen (to measure)")
+      ->capture_default_str();
+  sub->add_option("--limit", o->limit, "Only the first N trajectories");
   sub->add_flag("--force", o->force, "Rebuild even if the cached file is current");
   sub->add_option("--show", o->show, "Print the first N examples")->capture_default_str();
   sub->callback([o] { run_data_subgoals(*o); });

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "hlsm/agent/hierarchical_agent.h"
 #include "hlsm/alfred/dataset.h"
 #include "hlsm/app/commands.h"
+#include "hlsm/app/subgoal_model_options.h"
 #include "hlsm/core/error.h"
 #include "hlsm/core/paths.h"
 #include "hlsm/core/progress.h"
@@ -22,6 +24,7 @@
 #include "hlsm/eval/episode_result.h"
 #include "hlsm/eval/episode_runner.h"
 #include "hlsm/eval/report.h"
+#include "hlsm/highlevel/learned_high_level.h"
 #include "hlsm/lowlevel/interaction_pose.h"
 #include "hlsm/sim/assets/scene_library.h"
 #include "hlsm/sim/render/renderer.h"
@@ -36,7 +39,10 @@ struct EvalOptions {
   std::string cache;
   std::string split = "valid_seen";
   std::string perception = "oracle";
-  std::string subgoals = "oracle";
+  std::string subgoals = "learned";
+  std::string subgoal_model;
+  std::string ablate;
+  int threads = 1;
   int limit = 0;
   bool per_trajectory = false;
   std::string shard = "0/1";
@@ -124,13 +130,21 @@ void run_eval(const EvalOptions& o) {
     run_merge(o);
     return;
   }
-  if (o.subgoals != "oracle") {
-    if (o.subgoals == "learned") {
-      throw Error(
-          "--subgoals learned needs the trained subgoal model, which does not exist yet; use "
-          "--subgoals oracle");
-    }
+  if (o.subgoals != "oracle" && o.subgoals != "learned") {
     throw Error("--subgoals '" + o.subgoals + "': expected oracle or learned");
+  }
+  const SubgoalAblation ablation = parse_ablation(o.ablate);
+  if (o.subgoals == "oracle" && !o.ablate.empty()) {
+    throw Error("--ablate applies to the learned high level (--subgoals learned)");
+  }
+  torch::set_num_threads(std::max(1, o.threads));
+  std::optional<SubgoalModelBundle> bundle;
+  HighLevelFactory make_high_level;
+  if (o.subgoals == "learned") {
+    bundle.emplace(load_subgoal_model(subgoal_model_directory(o.subgoal_model)));
+    make_high_level = [&bundle, ablation](const std::string& instruction, const EpisodeOracle&) {
+      return std::make_unique<LearnedHighLevel>(&*bundle, instruction, ablation);
+    };
   }
   std::unique_ptr<Perception> perception = make_perception(o.perception);
   const Shard shard = parse_shard(o.shard);
@@ -187,7 +201,7 @@ void run_eval(const EvalOptions& o) {
   EvalRun run;
   run.split = o.split;
   run.perception = o.perception;
-  run.subgoals = o.subgoals;
+  run.subgoals = o.ablate.empty() ? o.subgoals : o.subgoals + "-ablate-" + o.ablate;
   run.seed = o.seed;
   run.per_trajectory = o.per_trajectory;
   run.shard = o.shard;
@@ -206,7 +220,7 @@ void run_eval(const EvalOptions& o) {
     EpisodeLimits limits;
     limits.trace = o.trace;
     run.episodes.push_back(run_episode(env, oracle, agent, *e.trajectory, e.repeat, seed, limits,
-                                       sampled ? &trace : nullptr));
+                                       sampled ? &trace : nullptr, make_high_level));
     if (sampled) {
       pictures.push_back(
           write_episode_pictures(o.report, std::to_string(e.number), i, trace, agent));
@@ -234,7 +248,15 @@ void add_eval_commands(CLI::App& app) {
   eval->add_option("--cache", o->cache, "Cache directory for compiled scenes");
   eval->add_option("--split", o->split, "Split to evaluate")->capture_default_str();
   eval->add_option("--perception", o->perception, "oracle | learned")->capture_default_str();
-  eval->add_option("--subgoals", o->subgoals, "oracle | learned")->capture_default_str();
+  eval->add_option("--subgoals", o->subgoals,
+                   "learned (the subgoal model) | oracle (the expert plan)")
+      ->capture_default_str();
+  eval->add_option("--subgoal-model", o->subgoal_model,
+                   "Subgoal model directory (default: the shipped models/subgoals)");
+  eval->add_option("--ablate", o->ablate,
+                   "Inputs the learned high level goes without: language, history, state "
+                   "(comma-separated)");
+  eval->add_option("--threads", o->threads, "LibTorch threads")->capture_default_str();
   eval->add_option("--limit", o->limit, "Evaluate only the first N episodes");
   eval->add_flag("--per-trajectory", o->per_trajectory,
                  "One episode per trajectory (its first annotation) instead of one per "

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     hlsm::add_map_commands(app);
     hlsm::add_eval_commands(app);
     hlsm::add_train_commands(app);
+    hlsm::add_subgoals_commands(app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

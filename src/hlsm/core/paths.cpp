@@ -24,6 +24,13 @@ fs::path shared_directory(const std::string& flag) {
   return fs::path("..") / "shared";
 }
 
+fs::path models_directory() {
+  if (const char* env = std::getenv("HLSM_MODELS"); env != nullptr && *env != '\0') {
+    return fs::path(env);
+  }
+  return fs::path(HLSM_MODELS_DIR);
+}
+
 fs::path alfred_directory(const std::string& data_flag) {
   fs::path base = shared_directory(data_flag);
   // Accept the ALFRED directory itself as well as the shared directory above it.

@@ -1,5 +1,6 @@
 #pragma once
-// Where the shared data lives: a flag, then HLSM_SHARED, then ../shared.
+// Where the shared data lives: a flag, then HLSM_SHARED, then ../shared; where the
+// shipped models live.
 
 #include <filesystem>
 #include <string>
@@ -13,6 +14,10 @@ std::filesystem::path shared_directory(const std::string& flag = "");
 // The ALFRED data directory. `data_flag` may name either the ALFRED directory itself
 // (holding json_2.1.0/, splits/, layouts/) or the shared directory above it.
 std::filesystem::path alfred_directory(const std::string& data_flag = "");
+
+// Where the project's shipped models are: HLSM_MODELS, else the source tree's models/
+// (compiled in).
+std::filesystem::path models_directory();
 
 // Throws DataError naming the directory and what it was needed for if it is missing.
 void require_directory(const std::filesystem::path& dir, const std::string& what);

@@ -10,7 +10,7 @@ namespace hlsm {
 ProgressBar::ProgressBar(std::string label, std::size_t total)
     : label_(std::move(label)),
       total_(total),
-      enabled_(::isatty(STDERR_FILENO) != 0),
+      terminal_(::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
@@ -20,10 +20,14 @@ ProgressBar::~ProgressBar() {
 
 void ProgressBar::update(std::size_t done) {
   done_ = done;
-  if (!enabled_) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!terminal_) {
+    if (now - last_draw_ >= std::chrono::seconds(60)) {
+      last_draw_ = now;
+      draw();
+    }
     return;
   }
-  const auto now = std::chrono::steady_clock::now();
   if (now - last_draw_ > std::chrono::milliseconds(100) || done_ == total_) {
     last_draw_ = now;
     draw();
@@ -38,8 +42,9 @@ void ProgressBar::draw() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %zu/%zu %.1fs%s%s", label_.c_str(), bar.c_str(), done_, total_,
-               seconds, status_.empty() ? "" : " ", status_.c_str());
+  std::fprintf(stderr, "%s%s [%s] %zu/%zu %.1fs%s%s%s", terminal_ ? "\r" : "", label_.c_str(),
+               bar.c_str(), done_, total_, seconds, status_.empty() ? "" : " ", status_.c_str(),
+               terminal_ ? "" : "\n");
   std::fflush(stderr);
 }
 
@@ -48,7 +53,7 @@ void ProgressBar::finish() {
     return;
   }
   finished_ = true;
-  if (enabled_) {
+  if (terminal_) {
     draw();
     std::fputc('\n', stderr);
   }

@@ -1,6 +1,7 @@
 #pragma once
-// A progress bar on standard error for long work. Draws only when stderr is a terminal,
-// so logs and CI output stay clean.
+// A progress bar on standard error for long work. On a terminal it redraws in place; into
+// a log (a background run) it writes a line a minute, so short runs and CI output stay
+// clean and a long run's log still shows where it is.
 
 #include <chrono>
 #include <cstddef>
@@ -29,7 +30,7 @@ class ProgressBar {
   std::string status_;
   std::size_t total_;
   std::size_t done_ = 0;
-  bool enabled_;
+  bool terminal_;
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;

@@ -32,6 +32,9 @@ constexpr std::array<std::pair<FailureCategory, std::string_view>, kNumFailureCa
         {FailureCategory::kWrongObject, "wrong_object"},
         {FailureCategory::kHorizon, "horizon"},
         {FailureCategory::kFailureLimit, "failure_limit"},
+        {FailureCategory::kWrongSubgoalType, "wrong_subgoal_type"},
+        {FailureCategory::kWrongArgument, "wrong_argument"},
+        {FailureCategory::kStoppedEarly, "stopped_early"},
     }};
 
 constexpr std::array<std::pair<EpisodeEnd, std::string_view>, 3> kEndNames = {{

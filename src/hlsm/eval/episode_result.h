@@ -22,8 +22,13 @@ enum class FailureCategory {
   kWrongObject,        // the agent stopped with every subgoal done, but the goal is unmet
   kHorizon,            // 1000 steps
   kFailureLimit,       // 10 failed actions
+  // The learned high level's own, found by comparing its passed subgoals with the expert
+  // plan's (types and argument classes, in order) up to the first difference:
+  kWrongSubgoalType,  // a subgoal of another type than the expert's next
+  kWrongArgument,     // the expert's next type, on another argument class
+  kStoppedEarly,      // Stop before the expert's subgoals were all done
 };
-inline constexpr int kNumFailureCategories = 7;
+inline constexpr int kNumFailureCategories = 10;
 std::string_view failure_category_name(FailureCategory category);
 // Throws std::invalid_argument for an unknown name.
 FailureCategory parse_failure_category(std::string_view name);

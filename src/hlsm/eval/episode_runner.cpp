@@ -1,5 +1,6 @@
 #include "hlsm/eval/episode_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <utility>
@@ -36,6 +37,14 @@ std::vector<OracleStep> oracle_steps(const std::vector<ExpertTarget>& targets) {
     steps.push_back(step);
   }
   return steps;
+}
+
+std::vector<std::pair<SubgoalType, int>> step_pairs(const std::vector<OracleStep>& steps) {
+  std::vector<std::pair<SubgoalType, int>> out;
+  for (const OracleStep& s : steps) {
+    out.emplace_back(s.type, s.argument_class);
+  }
+  return out;
 }
 
 // How the action loop ended, and what failed on the way.
@@ -131,13 +140,39 @@ FailureCategory categorize(bool success, EpisodeEnd end, bool gave_up, bool expl
   return end == EpisodeEnd::kStop ? FailureCategory::kWrongObject : FailureCategory::kHorizon;
 }
 
+std::optional<FailureCategory> high_level_category(
+    const std::vector<std::pair<SubgoalType, int>>& passed,
+    const std::vector<std::pair<SubgoalType, int>>& expert, bool stopped) {
+  const std::size_t n = std::min(passed.size(), expert.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (passed[i].first != expert[i].first) {
+      return FailureCategory::kWrongSubgoalType;
+    }
+    if (passed[i].second != expert[i].second) {
+      return FailureCategory::kWrongArgument;
+    }
+  }
+  if (stopped && passed.size() < expert.size()) {
+    return FailureCategory::kStoppedEarly;
+  }
+  return std::nullopt;
+}
+
+std::unique_ptr<HighLevelController> make_oracle_high_level(const std::string& /*instruction*/,
+                                                            const EpisodeOracle& oracle) {
+  const ThorPose a = oracle.start_pose();
+  return std::make_unique<OracleHighLevel>(oracle_steps(oracle.expert_targets()),
+                                           MapFrame(a.x, a.y, a.z, a.rotation));
+}
+
 EpisodeResult run_episode(Env& env, const EpisodeOracle* oracle, HierarchicalAgent& agent,
                           const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
-                          const EpisodeLimits& limits, EpisodeTrace* trace) {
+                          const EpisodeLimits& limits, EpisodeTrace* trace,
+                          const HighLevelFactory& make_high_level) {
   if (oracle == nullptr) {
     throw Error(
-        "oracle subgoals need an episode oracle (the expert plan's targets and ALFRED's goal "
-        "check), which this environment does not provide");
+        "evaluation needs an episode oracle (ALFRED's goal check and the expert plan's "
+        "targets), which this environment does not provide");
   }
   const auto start = Clock::now();
   EpisodeResult result;
@@ -151,10 +186,10 @@ EpisodeResult run_episode(Env& env, const EpisodeOracle* oracle, HierarchicalAge
   }
 
   Observation first = env.reset(episode_key(trajectory, repeat_idx));
-  const ThorPose a = oracle->start_pose();
-  OracleHighLevel high_level(oracle_steps(oracle->expert_targets()),
-                             MapFrame(a.x, a.y, a.z, a.rotation));
-  agent.reset(&high_level, seed);
+  const std::unique_ptr<HighLevelController> high_level =
+      make_high_level ? make_high_level(result.instruction, *oracle)
+                      : make_oracle_high_level(result.instruction, *oracle);
+  agent.reset(high_level.get(), seed);
   const LoopOutcome loop = run_actions(env, agent, std::move(first), limits, trace);
 
   const GoalProgress goal = oracle->goal_progress();
@@ -168,6 +203,13 @@ EpisodeResult run_episode(Env& env, const EpisodeOracle* oracle, HierarchicalAge
   result.subgoals_failed = agent.subgoals_failed();
   result.category = categorize(result.record.success, loop.end, agent.gave_up(), agent.exploring(),
                                agent.last_failure(), loop.blocked_moves, loop.failed_interactions);
+  if (result.category != FailureCategory::kNone) {
+    const bool stopped = loop.end == EpisodeEnd::kStop && !agent.gave_up();
+    if (const auto own = high_level_category(
+            agent.passed_subgoals(), step_pairs(oracle_steps(oracle->expert_targets())), stopped)) {
+      result.category = *own;
+    }
+  }
   if (result.category != FailureCategory::kNone) {
     result.failure_detail = "while " + agent.activity();
     if (!agent.last_failure_detail().empty()) {

@@ -6,7 +6,11 @@
 // check) it asks of the EpisodeOracle, which the agent never sees.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hlsm/agent/hierarchical_agent.h"
@@ -35,11 +39,31 @@ struct EpisodeTrace {
 FailureCategory categorize(bool success, EpisodeEnd end, bool gave_up, bool exploring,
                            SkillFailure last, int blocked_moves, int failed_interactions);
 
+// The high level's own failure, from the subgoals that passed (type, argument class) and
+// the expert plan's, compared in order: the first difference is a wrong type or a wrong
+// argument; none, with fewer passed and the episode ended by Stop, is a stop too early;
+// nullopt when the passed subgoals follow the expert's (the low level failed).
+std::optional<FailureCategory> high_level_category(
+    const std::vector<std::pair<SubgoalType, int>>& passed,
+    const std::vector<std::pair<SubgoalType, int>>& expert, bool stopped);
+
+// An episode's high level, from its instruction (the annotation's task_desc) and what
+// the evaluation knows (the oracle high level reads the expert plan; the learned one only
+// the instruction).
+using HighLevelFactory = std::function<std::unique_ptr<HighLevelController>(
+    const std::string& instruction, const EpisodeOracle& oracle)>;
+
+// Oracle subgoals: the expert plan's interactions (OracleHighLevel).
+std::unique_ptr<HighLevelController> make_oracle_high_level(const std::string& instruction,
+                                                            const EpisodeOracle& oracle);
+
 // Runs the episode `repeat_idx` of `trajectory`, started by env.reset(episode_key(...)),
-// with oracle subgoals from `oracle` (the one high level so far), which also checks the goal;
-// throws hlsm::Error without an oracle (nullptr). `trace` may be null.
+// with the high level `make_high_level` makes (empty: oracle subgoals); `oracle` checks the
+// goal and gives the expert plan for the failure categories. Throws hlsm::Error without an
+// oracle (nullptr). `trace` may be null.
 EpisodeResult run_episode(Env& env, const EpisodeOracle* oracle, HierarchicalAgent& agent,
                           const Trajectory& trajectory, int repeat_idx, std::uint64_t seed,
-                          const EpisodeLimits& limits, EpisodeTrace* trace);
+                          const EpisodeLimits& limits, EpisodeTrace* trace,
+                          const HighLevelFactory& make_high_level = {});
 
 }  // namespace hlsm

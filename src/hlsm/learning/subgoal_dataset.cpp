@@ -13,8 +13,10 @@ namespace hlsm {
 
 namespace fs = std::filesystem;
 
-std::string subgoal_dataset_stamp(const fs::path& shared_dir) {
-  return scene_input_stamp(shared_dir) + "-subgoals" + std::to_string(kSubgoalDatasetVersion);
+std::string subgoal_dataset_stamp(const fs::path& shared_dir, const std::string& split) {
+  const std::string stamp =
+      scene_input_stamp(shared_dir) + "-subgoals" + std::to_string(kSubgoalDatasetVersion);
+  return split == "train" ? stamp : stamp + "-" + split;
 }
 
 fs::path subgoal_dataset_path(const fs::path& cache_dir, const std::string& stamp,
@@ -104,8 +106,11 @@ SubgoalDataset build_subgoal_dataset(const SceneLibrary& library, const AlfredDa
                                      const std::string& split, std::size_t limit,
                                      Renderer* renderer, const std::string& stamp,
                                      const DatasetProgress& progress) {
-  if (split != "train") {
-    throw Error("the subgoal dataset is built from the train split only, not " + split);
+  if (split != "train" && split != "valid_seen" && split != "valid_unseen") {
+    throw Error(
+        "a subgoal dataset is built from train (to fit) or valid_seen or valid_unseen "
+        "(to measure), not " +
+        split + ", which has no expert plans");
   }
   std::vector<std::string> tasks = data.split_file().split(split).trajectories();
   if (limit > 0 && limit < tasks.size()) {
@@ -136,9 +141,10 @@ SubgoalDataset build_subgoal_dataset(const SceneLibrary& library, const AlfredDa
 
 CachedSubgoalDataset load_or_build_subgoal_dataset(const fs::path& shared_dir,
                                                    const fs::path& cache_dir, std::size_t limit,
-                                                   bool force, const DatasetProgress& progress) {
+                                                   bool force, const DatasetProgress& progress,
+                                                   const std::string& split) {
   CachedSubgoalDataset out;
-  const std::string stamp = subgoal_dataset_stamp(shared_dir);
+  const std::string stamp = subgoal_dataset_stamp(shared_dir, split);
   out.path = subgoal_dataset_path(cache_dir, stamp, limit);
   std::error_code ec;
   if (!force && fs::is_regular_file(out.path, ec)) {
@@ -153,8 +159,7 @@ CachedSubgoalDataset load_or_build_subgoal_dataset(const fs::path& shared_dir,
   const SceneLibrary library = SceneLibrary::open(shared_dir, cache_dir);
   const AlfredData data = AlfredData::open(shared_dir / "alfred");
   auto renderer = Renderer::create();
-  out.dataset =
-      build_subgoal_dataset(library, data, "train", limit, renderer.get(), stamp, progress);
+  out.dataset = build_subgoal_dataset(library, data, split, limit, renderer.get(), stamp, progress);
   write_subgoal_dataset(out.path, out.dataset);
   out.built = true;
   out.build_seconds =

@@ -32,8 +32,11 @@ struct SubgoalDataset {
   std::vector<SubgoalExample> examples;
 };
 
-// The dataset's input stamp: the scene stamp of `shared_dir` and kSubgoalDatasetVersion.
-std::string subgoal_dataset_stamp(const std::filesystem::path& shared_dir);
+// The dataset's input stamp: the scene stamp of `shared_dir` and kSubgoalDatasetVersion,
+// then "-<split>" for an evaluation split's (valid_seen, valid_unseen). Training reads only
+// train's stamp; the valid splits' datasets measure a model (`hlsm subgoals eval`).
+std::string subgoal_dataset_stamp(const std::filesystem::path& shared_dir,
+                                  const std::string& split = "train");
 // <cache>/datasets/subgoals/<stamp>.bin (<stamp>_limit<N>.bin for the first N trajectories).
 std::filesystem::path subgoal_dataset_path(const std::filesystem::path& cache_dir,
                                            const std::string& stamp, std::size_t limit);
@@ -45,8 +48,9 @@ bool collect_subgoal_examples(const SceneAsset& asset, const Trajectory& traject
 
 using DatasetProgress = std::function<void(std::size_t done, std::size_t total)>;
 
-// The dataset of `split`'s first `limit` trajectories (0: all) in split-file order; throws
-// hlsm::Error for any split but train (the others are for evaluation).
+// The dataset of `split`'s first `limit` trajectories (0: all) in split-file order: train
+// for training, valid_seen or valid_unseen for measuring; throws hlsm::Error for any other
+// split (the test splits have no expert plans).
 SubgoalDataset build_subgoal_dataset(const SceneLibrary& library, const AlfredData& data,
                                      const std::string& split, std::size_t limit,
                                      Renderer* renderer, const std::string& stamp,
@@ -102,6 +106,7 @@ struct CachedSubgoalDataset {
 CachedSubgoalDataset load_or_build_subgoal_dataset(const std::filesystem::path& shared_dir,
                                                    const std::filesystem::path& cache_dir,
                                                    std::size_t limit, bool force,
-                                                   const DatasetProgress& progress = {});
+                                                   const DatasetProgress& progress = {},
+                                                   const std::string& split = "train");
 
 }  // namespace hlsm

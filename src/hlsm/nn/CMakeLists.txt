@@ -5,8 +5,10 @@ add_library(hlsm_nn
   bert_checkpoint.cpp
   bert_config.cpp
   bert_encoder.cpp
+  parameter_file.cpp
   lingunet.cpp
   subgoal_model.cpp
+  subgoal_model_file.cpp
   subgoal_model_input.cpp
 )
 target_link_libraries(hlsm_nn PUBLIC hlsm_core hlsm_language hlsm_learning ${TORCH_LIBRARIES})

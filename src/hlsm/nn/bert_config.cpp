@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hlsm/core/error.h"
+#include "hlsm/core/paths.h"
 
 namespace hlsm {
 namespace {
@@ -120,6 +121,24 @@ void BertConfig::validate(const std::string& file) const {
   if (!(hidden_dropout >= 0 && hidden_dropout < 1)) {
     throw DataError(file, "hidden_dropout_prob", "must be in [0, 1)");
   }
+}
+
+void write_bert_config_json(const std::filesystem::path& path, const BertConfig& config) {
+  const nlohmann::json json = {{"architectures", {"BertForMaskedLM"}},
+                               {"model_type", "bert"},
+                               {"hidden_act", "gelu"},
+                               {"vocab_size", config.vocab_size},
+                               {"hidden_size", config.hidden_size},
+                               {"num_hidden_layers", config.num_hidden_layers},
+                               {"num_attention_heads", config.num_attention_heads},
+                               {"intermediate_size", config.intermediate_size},
+                               {"max_position_embeddings", config.max_position_embeddings},
+                               {"type_vocab_size", config.type_vocab_size},
+                               {"layer_norm_eps", config.layer_norm_eps},
+                               {"hidden_dropout_prob", config.hidden_dropout},
+                               {"attention_probs_dropout_prob", config.hidden_dropout},
+                               {"pad_token_id", 0}};
+  write_file_atomically(path, json.dump(2) + "\n");
 }
 
 }  // namespace hlsm

@@ -27,6 +27,15 @@ struct SubgoalModelConfig {
   LingUNetConfig lingunet;  // its context is `width` (the language vector)
 };
 
+// The paper's ablations of the high level's inputs, applied at inference to the model
+// trained with all of them: an empty instruction, no subgoal history (neither the history
+// encoder's sequence nor the history tensor), or no state vector (its input zeroed).
+struct SubgoalAblation {
+  bool language = false;
+  bool history = false;
+  bool state = false;
+};
+
 // A rollout of K consecutive subgoal examples of one episode as tensors (batch = 1 rollout).
 // The history sequence is the subgoals before the first example, then the examples' targets
 // but the last: the prediction for example j reads position first_position + j.

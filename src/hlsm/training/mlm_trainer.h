@@ -88,8 +88,4 @@ class MlmTrainer {
   std::vector<std::int64_t> order_;
 };
 
-// Writes HuggingFace's config.json for `config` (model_type "bert", hidden_act "gelu"),
-// atomically, so that BertConfig::from_json_file reads it back.
-void write_bert_config_json(const std::filesystem::path& path, const BertConfig& config);
-
 }  // namespace hlsm
