@@ -1,4 +1,5 @@
-// `hlsm eval` end to end: modes that do not exist yet and bad shards are clear errors (on
+// `hlsm eval` end to end: modes that do not exist yet, a missing subgoal model, bad ablations
+// and bad shards are clear errors (on
 // the real data: eval_cli_integration_test.cpp).
 
 #include <string>
@@ -17,8 +18,19 @@ TEST(EvalCli, LearnedPerceptionIsNotThereYet) {
   EXPECT_TRUE(contains(r.output, "--perception oracle")) << r.output;
 }
 
-TEST(EvalCli, LearnedSubgoalsAreNotThereYet) {
-  const RunResult r = run_hlsm("eval --subgoals learned --data /nonexistent");
+TEST(EvalCli, AMissingSubgoalModelIsAClearError) {
+  const RunResult r =
+      run_hlsm("eval --subgoals learned --subgoal-model /nonexistent/model --data /nonexistent");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.output, "/nonexistent/model/config.json")) << r.output;
+  EXPECT_TRUE(contains(r.output, "missing")) << r.output;
+}
+
+TEST(EvalCli, BadAblationsAreClearErrors) {
+  RunResult r = run_hlsm("eval --ablate colour --data /nonexistent");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.output, "--ablate 'colour'")) << r.output;
+  r = run_hlsm("eval --subgoals oracle --ablate history --data /nonexistent");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "--subgoals learned")) << r.output;
 }

@@ -137,6 +137,8 @@ void run_eval(const EvalOptions& o) {
   if (o.subgoals == "oracle" && !o.ablate.empty()) {
     throw Error("--ablate applies to the learned high level (--subgoals learned)");
   }
+  std::unique_ptr<Perception> perception = make_perception(o.perception);
+  const Shard shard = parse_shard(o.shard);
   torch::set_num_threads(std::max(1, o.threads));
   std::optional<SubgoalModelBundle> bundle;
   HighLevelFactory make_high_level;
@@ -146,8 +148,6 @@ void run_eval(const EvalOptions& o) {
       return std::make_unique<LearnedHighLevel>(&*bundle, instruction, ablation);
     };
   }
-  std::unique_ptr<Perception> perception = make_perception(o.perception);
-  const Shard shard = parse_shard(o.shard);
 
   const auto alfred = alfred_directory(o.data);
   const SceneLibrary library = SceneLibrary::open(alfred.parent_path(), cache_directory(o.cache));
