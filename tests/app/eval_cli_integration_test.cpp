@@ -26,8 +26,8 @@ TEST(EvalCli, ShardsMergeIntoTheWholeRun) {
   testing::TempDir dir;
   const testing::SceneCache scenes;
   const std::string common =
-      "eval --split valid_unseen --per-trajectory --limit 4 --seed 3 --data " + shared.string() +
-      " --cache " + scenes.path().string();
+      "eval --split valid_unseen --subgoals oracle --per-trajectory --limit 4 --seed 3 --data " +
+      shared.string() + " --cache " + scenes.path().string();
   const auto whole = dir.path() / "whole.json";
   RunResult r = run_hlsm(common + " --json " + whole.string() + " --report " +
                          (dir.path() / "report").string() + " --pictures 2");
@@ -75,6 +75,23 @@ TEST(EvalCli, ShardsMergeIntoTheWholeRun) {
                (dir.path() / "shard0.json").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "shard0.json")) << r.output;
+}
+
+// The default high level is the shipped subgoal model, following the instruction.
+TEST(EvalCli, TheShippedSubgoalModelRunsAnEpisode) {
+  HLSM_REQUIRE_SHARED_DATA(shared);
+  testing::TempDir dir;
+  const testing::SceneCache scenes;
+  const auto json = dir.path() / "learned.json";
+  const RunResult r =
+      run_hlsm("eval --split valid_unseen --per-trajectory --limit 1 --data " + shared.string() +
+               " --cache " + scenes.path().string() + " --json " + json.string());
+  if (r.exit_code != 0 && contains(r.output, "EGL")) {
+    GTEST_SKIP() << "no EGL/OpenGL here: " << r.output;
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "learned subgoals")) << r.output;
+  EXPECT_EQ(read_json(json).at("run").at("subgoals"), "learned");
 }
 
 }  // namespace

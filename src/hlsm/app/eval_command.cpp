@@ -26,6 +26,7 @@
 #include "hlsm/eval/report.h"
 #include "hlsm/highlevel/learned_high_level.h"
 #include "hlsm/lowlevel/interaction_pose.h"
+#include "hlsm/nn/compute_threads.h"
 #include "hlsm/sim/assets/scene_library.h"
 #include "hlsm/sim/render/renderer.h"
 #include "hlsm/sim/sim_env.h"
@@ -139,7 +140,7 @@ void run_eval(const EvalOptions& o) {
   }
   std::unique_ptr<Perception> perception = make_perception(o.perception);
   const Shard shard = parse_shard(o.shard);
-  torch::set_num_threads(std::max(1, o.threads));
+  set_compute_threads(std::max(1, o.threads));
   std::optional<SubgoalModelBundle> bundle;
   HighLevelFactory make_high_level;
   if (o.subgoals == "learned") {

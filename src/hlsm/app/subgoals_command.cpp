@@ -17,6 +17,7 @@
 #include "hlsm/core/paths.h"
 #include "hlsm/core/progress.h"
 #include "hlsm/learning/subgoal_dataset.h"
+#include "hlsm/nn/compute_threads.h"
 #include "hlsm/sim/assets/scene_library.h"
 #include "hlsm/training/subgoal_evaluation.h"
 
@@ -68,7 +69,7 @@ void run_subgoals_eval(const SubgoalEvalOptions& o) {
     std::fprintf(stderr,
                  "note: train fitted the model; its figures measure the fit, not a result\n");
   }
-  torch::set_num_threads(o.threads > 0 ? o.threads : 1);
+  set_compute_threads(o.threads > 0 ? o.threads : 1);
   const SubgoalAblation ablation = parse_ablation(o.ablate);
   const std::filesystem::path model_dir = subgoal_model_directory(o.model);
   SubgoalModelBundle bundle = load_subgoal_model(model_dir);

@@ -21,6 +21,7 @@
 #include "hlsm/language/wordpiece_trainer.h"
 #include "hlsm/learning/subgoal_dataset.h"
 #include "hlsm/nn/bert_checkpoint.h"
+#include "hlsm/nn/compute_threads.h"
 #include "hlsm/training/mlm_trainer.h"
 #include "hlsm/training/subgoal_trainer.h"
 #include "hlsm/training/training_loop.h"
@@ -73,9 +74,7 @@ std::filesystem::path prepare(const CommonTrainOptions& o, const std::string& na
   const std::filesystem::path dir =
       o.out.empty() ? cache_directory(o.cache) / "models" / name : std::filesystem::path(o.out);
   std::filesystem::create_directories(dir);
-  if (o.threads > 0) {
-    torch::set_num_threads(o.threads);
-  }
+  set_compute_threads(o.threads);
   return dir;
 }
 

@@ -5,6 +5,7 @@ add_library(hlsm_nn
   bert_checkpoint.cpp
   bert_config.cpp
   bert_encoder.cpp
+  compute_threads.cpp
   parameter_file.cpp
   lingunet.cpp
   subgoal_model.cpp
