@@ -12,6 +12,8 @@
 #include "hlsm/core/ontology.h"
 #include "hlsm/language/vocabulary.h"
 
+#include "nn/bert_fixtures.h"
+
 namespace hlsm {
 namespace {
 
@@ -20,21 +22,10 @@ SubgoalModelBundle tiny_bundle() {
   std::vector<std::string> tokens = {"[PAD]", "[UNK]", "[CLS]", "[SEP]", "[MASK]",
                                      "put",   "the",   "apple", "in",    "fridge"};
   Vocabulary vocabulary = Vocabulary::from_tokens(tokens);
-  BertConfig bert;
+  BertConfig bert = testing::tiny_bert_config();
   bert.vocab_size = vocabulary.size();
-  bert.hidden_size = 16;
-  bert.num_hidden_layers = 1;
-  bert.num_attention_heads = 2;
-  bert.intermediate_size = 32;
-  bert.max_position_embeddings = 16;
-  SubgoalModelConfig config;
-  config.width = 32;
-  config.history_heads = 4;
-  config.history_feedforward = 32;
-  config.lingunet.hidden = 8;
-  config.lingunet.bottleneck = 4;
-  SubgoalModelBundle bundle =
-      SubgoalModelBundle::create(bert, std::move(vocabulary), BertEncoder(bert), config);
+  SubgoalModelBundle bundle = SubgoalModelBundle::create(
+      bert, std::move(vocabulary), BertEncoder(bert), testing::tiny_subgoal_config());
   bundle.eval();
   return bundle;
 }

@@ -1,11 +1,12 @@
 #pragma once
 // Shared set-up of the nn tests: one thread and a fixed seed (determinism), and the tiny
-// BERT configuration the tests build.
+// BERT and subgoal model configurations the tests build.
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include "hlsm/nn/bert_config.h"
+#include "hlsm/nn/subgoal_model.h"
 
 namespace hlsm::testing {
 
@@ -27,6 +28,21 @@ inline BertConfig tiny_bert_config() {
   config.num_attention_heads = 2;
   config.intermediate_size = 32;
   config.max_position_embeddings = 16;
+  return config;
+}
+
+// The subgoal model at width 32 (4 heads, feed-forward 32, LingUNet 8/4), without dropout,
+// over a `language_width` encoder: small enough to fit a few rollouts in seconds.
+inline SubgoalModelConfig tiny_subgoal_config(std::int64_t language_width = 16) {
+  SubgoalModelConfig config;
+  config.language_width = language_width;
+  config.width = 32;
+  config.history_heads = 4;
+  config.history_feedforward = 32;
+  config.dropout = 0.0;
+  config.lingunet.hidden = 8;
+  config.lingunet.bottleneck = 4;
+  config.lingunet.dropout = 0.0;
   return config;
 }
 

@@ -166,15 +166,7 @@ TEST_F(SubgoalModelTest, PredictionAtKIgnoresLaterSubgoals) {
 // A tiny configuration without dropout fits two synthetic rollouts of 4 subgoals: the summed
 // loss starts near ln 9 + ln 125 + ln 3721 = 15.2 and its floor is the mask's ln 4 = 1.39.
 TEST_F(SubgoalModelTest, TinyModelOverfitsSyntheticRollouts) {
-  SubgoalModelConfig config = test_config();
-  config.width = 32;
-  config.history_heads = 4;
-  config.history_feedforward = 32;
-  config.dropout = 0.0;
-  config.lingunet.hidden = 8;
-  config.lingunet.bottleneck = 4;
-  config.lingunet.dropout = 0.0;
-  SubgoalModel model(config);
+  SubgoalModel model(testing::tiny_subgoal_config(kLanguageWidth));
   const std::vector<SubgoalModelInput> data = {synthetic_input(4), synthetic_input(4)};
   const std::vector<torch::Tensor> goals = {torch::rand({1, kLanguageWidth}),
                                             torch::rand({1, kLanguageWidth})};

@@ -16,6 +16,7 @@
 #include "hlsm/language/wordpiece_trainer.h"
 #include "hlsm/training/subgoal_evaluation.h"
 
+#include "nn/bert_fixtures.h"
 #include "test_support.h"
 
 namespace hlsm {
@@ -32,28 +33,17 @@ Vocabulary tiny_vocabulary(int size = 60) {
   return train_wordpiece(goals_text(), options).vocabulary;
 }
 
+// The nn tests' tiny encoder over `vocabulary`, one layer, without dropout.
 BertConfig tiny_bert(const Vocabulary& vocabulary) {
-  BertConfig config;
+  BertConfig config = testing::tiny_bert_config();
   config.vocab_size = vocabulary.size();
-  config.hidden_size = 16;
   config.num_hidden_layers = 1;
-  config.num_attention_heads = 2;
-  config.intermediate_size = 32;
-  config.max_position_embeddings = 16;
   config.hidden_dropout = 0.0;
   return config;
 }
 
 SubgoalModelConfig tiny_model() {
-  SubgoalModelConfig config;
-  config.width = 32;
-  config.history_heads = 4;
-  config.history_feedforward = 32;
-  config.dropout = 0.0;
-  config.lingunet.hidden = 8;
-  config.lingunet.bottleneck = 4;
-  config.lingunet.dropout = 0.0;
-  return config;
+  return testing::tiny_subgoal_config();
 }
 
 constexpr const char* kObjects[] = {"Apple", "Mug", "Egg"};
