@@ -42,14 +42,8 @@ TEST(ShippedSubgoalModel, ReproducesTheManifestsFiguresOnItsSubset) {
   const AlfredData data = AlfredData::open(*sim->shared / "alfred");
   const SubgoalDataset dataset =
       build_subgoal_dataset(*sim->library, data, split, limit, sim->renderer.get(), "test");
-  std::map<std::string, std::vector<std::string>> goals;
-  for (const Trajectory& t : data.load_split(split)) {
-    for (const Annotation& a : t.annotations) {
-      goals[t.split_key].push_back(a.task_desc);
-    }
-  }
-  const SubgoalMetrics m =
-      evaluate_subgoal_model(bundle, make_subgoal_rollouts(dataset.examples, goals));
+  const SubgoalMetrics m = evaluate_subgoal_model(
+      bundle, make_subgoal_rollouts(dataset.examples, split_goals(data, split)));
   EXPECT_EQ(m.episodes, subset.at("episodes").get<std::size_t>());
   EXPECT_EQ(m.subgoals, subset.at("subgoals").get<std::size_t>());
   EXPECT_NEAR(m.joint_accuracy, subset.at("joint_accuracy").get<double>(), kTolerance);

@@ -35,18 +35,6 @@ struct SubgoalEvalOptions {
   int threads = 0;
 };
 
-// Every trajectory's goals in `split`, for the rollouts.
-std::map<std::string, std::vector<std::string>> split_goals(const AlfredData& data,
-                                                            const std::string& split) {
-  std::map<std::string, std::vector<std::string>> goals;
-  for (const Trajectory& t : data.load_split(split)) {
-    for (const Annotation& a : t.annotations) {
-      goals[t.split_key].push_back(a.task_desc);
-    }
-  }
-  return goals;
-}
-
 nlohmann::ordered_json metrics_json(const SubgoalEvalOptions& o, const std::string& model,
                                     const SubgoalMetrics& m) {
   return {{"split", o.split},

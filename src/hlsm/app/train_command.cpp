@@ -155,17 +155,6 @@ void run_train_language(const TrainLanguageOptions& options) {
             "loss.png");
 }
 
-// Each train trajectory's goals (its annotations' task_desc, the only text HLSM reads).
-std::map<std::string, std::vector<std::string>> train_goals(const AlfredData& data) {
-  std::map<std::string, std::vector<std::string>> goals;
-  for (const Trajectory& t : data.load_split("train")) {
-    for (const Annotation& a : t.annotations) {
-      goals[t.split_key].push_back(a.task_desc);
-    }
-  }
-  return goals;
-}
-
 // The train split's subgoal dataset, built into the cache on first use.
 std::vector<SubgoalExample> train_subgoal_examples(const CommonTrainOptions& o, std::size_t limit) {
   const auto shared = alfred_directory(o.data).parent_path();
@@ -198,7 +187,7 @@ void run_train_subgoals(const TrainSubgoalOptions& options) {
               static_cast<long long>(bert.config.hidden_size), bert.vocabulary.size());
   const AlfredData data = AlfredData::open(alfred_directory(o.data));
   std::vector<SubgoalRollout> rollouts =
-      make_subgoal_rollouts(train_subgoal_examples(o, options.limit), train_goals(data));
+      make_subgoal_rollouts(train_subgoal_examples(o, options.limit), split_goals(data, "train"));
   torch::manual_seed(o.seed);
   SubgoalModelBundle bundle =
       SubgoalModelBundle::create(bert.config, std::move(bert.vocabulary), std::move(bert.encoder));

@@ -139,6 +139,17 @@ SubgoalDataset build_subgoal_dataset(const SceneLibrary& library, const AlfredDa
   return dataset;
 }
 
+std::map<std::string, std::vector<std::string>> split_goals(const AlfredData& data,
+                                                            const std::string& split) {
+  std::map<std::string, std::vector<std::string>> goals;
+  for (const Trajectory& t : data.load_split(split)) {
+    for (const Annotation& a : t.annotations) {
+      goals[t.split_key].push_back(a.task_desc);
+    }
+  }
+  return goals;
+}
+
 CachedSubgoalDataset load_or_build_subgoal_dataset(const fs::path& shared_dir,
                                                    const fs::path& cache_dir, std::size_t limit,
                                                    bool force, const DatasetProgress& progress,

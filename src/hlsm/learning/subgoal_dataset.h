@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,11 @@ std::filesystem::path subgoal_dataset_path(const std::filesystem::path& cache_di
 // the replay fails. `renderer` must have the asset's scene set.
 bool collect_subgoal_examples(const SceneAsset& asset, const Trajectory& trajectory,
                               Renderer* renderer, std::vector<SubgoalExample>* out);
+
+// Each trajectory's goals in `split` (its annotations' task_desc, the only text HLSM's high
+// level reads), by split key: the rollouts' language.
+std::map<std::string, std::vector<std::string>> split_goals(const AlfredData& data,
+                                                            const std::string& split);
 
 using DatasetProgress = std::function<void(std::size_t done, std::size_t total)>;
 

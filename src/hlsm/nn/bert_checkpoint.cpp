@@ -80,15 +80,14 @@ void load_bert_mlm_head(BertMlmHead& head, const SafeTensorsFile& file) {
   load_parameters(*head, file, {"cls.predictions."});
 }
 
-BertDirectory load_bert_directory(const std::filesystem::path& dir) {
+std::pair<BertConfig, Vocabulary> read_config_and_vocabulary(const std::filesystem::path& dir,
+                                                             const std::string& holds) {
   for (const char* name : {"config.json", "model.safetensors", "vocab.txt"}) {
     if (!std::filesystem::is_regular_file(dir / name)) {
-      throw DataError((dir / name).string(), "",
-                      "missing (a BERT directory needs config.json, "
-                      "model.safetensors and vocab.txt)");
+      throw DataError((dir / name).string(), "", "missing (" + holds + ")");
     }
   }
-  const BertConfig config = BertConfig::from_json_file(dir / "config.json");
+  BertConfig config = BertConfig::from_json_file(dir / "config.json");
   Vocabulary vocabulary = Vocabulary::load(dir / "vocab.txt");
   if (vocabulary.size() != config.vocab_size) {
     throw DataError((dir / "vocab.txt").string(), "",
@@ -96,6 +95,12 @@ BertDirectory load_bert_directory(const std::filesystem::path& dir) {
                         " tokens, but config.json's vocab_size is " +
                         std::to_string(config.vocab_size));
   }
+  return {config, std::move(vocabulary)};
+}
+
+BertDirectory load_bert_directory(const std::filesystem::path& dir) {
+  auto [config, vocabulary] = read_config_and_vocabulary(
+      dir, "a BERT directory needs config.json, model.safetensors and vocab.txt");
   BertEncoder encoder(config);
   load_bert_safetensors(encoder, dir / "model.safetensors");
   encoder->eval();

@@ -40,4 +40,10 @@ struct BertDirectory {
 // encoder is returned in eval mode (no dropout).
 BertDirectory load_bert_directory(const std::filesystem::path& dir);
 
+// The checks and reads both model directories share: config.json, model.safetensors and
+// vocab.txt must be there (`holds` completes the error: what writes such a directory), and
+// the vocabulary's size must be config.json's vocab_size. Throws DataError naming the file.
+std::pair<BertConfig, Vocabulary> read_config_and_vocabulary(const std::filesystem::path& dir,
+                                                             const std::string& holds);
+
 }  // namespace hlsm

@@ -55,21 +55,10 @@ void save_subgoal_model(const std::filesystem::path& dir, const SubgoalModelBund
 }
 
 SubgoalModelBundle load_subgoal_model(const std::filesystem::path& dir) {
-  for (const char* name : {"config.json", "model.safetensors", "vocab.txt"}) {
-    if (!std::filesystem::is_regular_file(dir / name)) {
-      throw DataError((dir / name).string(), "",
-                      "missing (a subgoal model directory holds config.json, vocab.txt and "
-                      "model.safetensors, as `hlsm train subgoals` writes them)");
-    }
-  }
-  const BertConfig language = BertConfig::from_json_file(dir / "config.json");
-  Vocabulary vocabulary = Vocabulary::load(dir / "vocab.txt");
-  if (vocabulary.size() != language.vocab_size) {
-    throw DataError((dir / "vocab.txt").string(), "",
-                    std::to_string(vocabulary.size()) +
-                        " tokens, but config.json's vocab_size is " +
-                        std::to_string(language.vocab_size));
-  }
+  auto [language, vocabulary] = read_config_and_vocabulary(
+      dir,
+      "a subgoal model directory holds config.json, vocab.txt and model.safetensors, as "
+      "`hlsm train subgoals` writes them");
   const SafeTensorsFile file = SafeTensorsFile::load(dir / "model.safetensors");
   const auto format = file.metadata().find("format");
   if (format == file.metadata().end() || format->second != kSubgoalModelFormat) {
